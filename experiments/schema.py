@@ -1,0 +1,183 @@
+"""Build frozen parameter dataclasses from parsed YAML, collecting every problem at once.
+
+The parameter groups of ``plant`` and ``cerebellum_snn`` are frozen dataclasses whose fields carry
+plain type hints; this module walks a nested dict against those hints. It never imports torch.
+
+Rules
+-----
+- A mapping is required where the hint is a dataclass; a key that is not a field is an error,
+  with the closest field names offered ("did you mean ...").
+- ``float`` accepts ints and floats (not bools); ``int`` accepts whole numbers only; ``bool``
+  only ``true``/``false``; ``str`` only strings; ``Literal[...]`` one of its values;
+  ``tuple[X, ...]`` a list; ``X | None`` also ``null``.
+- A dataclass whose ``__post_init__`` raises an exception carrying ``.problems`` (a list of
+  ``(field, message)`` pairs, the ``ParameterError`` of ``plant`` and ``cerebellum_snn``) has
+  those problems reported under its dotted path.
+- Every problem is collected; nothing is constructed from a group with a problem below it.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import difflib
+import types
+import typing
+from typing import Any, Literal, get_args, get_origin
+
+Problem = tuple[str, str]  #: (dotted key, message)
+
+_MISSING = object()
+
+
+class SchemaProblems(Exception):
+    """Raised by :func:`build` with every ``(dotted key, message)`` problem found."""
+
+    def __init__(self, problems: list[Problem]):
+        self.problems = problems
+        super().__init__("\n".join(f"{key or '<root>'}: {msg}" for key, msg in problems))
+
+
+def _join(path: str, key: str | int) -> str:
+    return f"{path}.{key}" if path else str(key)
+
+
+def _type_name(hint: Any) -> str:
+    origin = get_origin(hint)
+    if origin is Literal:
+        return "one of " + ", ".join(repr(a) for a in get_args(hint))
+    if origin is tuple:
+        return "a list"
+    if dataclasses.is_dataclass(hint):
+        return "a mapping"
+    return getattr(hint, "__name__", str(hint))
+
+
+def _convert(hint: Any, value: Any, path: str, problems: list[Problem]) -> Any:
+    """Convert ``value`` to ``hint``; on failure append a problem and return ``_MISSING``."""
+    origin = get_origin(hint)
+    if dataclasses.is_dataclass(hint):
+        return _build(hint, value, path, problems)
+    if origin in (typing.Union, types.UnionType):
+        args = get_args(hint)
+        if value is None and type(None) in args:
+            return None
+        others = [a for a in args if a is not type(None)]
+        if len(others) == 1:
+            return _convert(others[0], value, path, problems)
+        raise TypeError(f"unsupported union {hint!r} at {path}")
+    if origin is Literal:
+        choices = get_args(hint)
+        if value in choices and type(value) in {type(c) for c in choices}:
+            return value
+        problems.append((path, f"must be one of {', '.join(repr(c) for c in choices)}, got {value!r}"))
+        return _MISSING
+    if origin is tuple:
+        args = get_args(hint)
+        if not isinstance(value, (list, tuple)):
+            problems.append((path, f"must be a list, got {type(value).__name__} {value!r}"))
+            return _MISSING
+        if len(args) == 2 and args[1] is Ellipsis:
+            item_hints = [args[0]] * len(value)
+        else:
+            if len(value) != len(args):
+                problems.append((path, f"must be a list of {len(args)} items, got {len(value)}"))
+                return _MISSING
+            item_hints = list(args)
+        before = len(problems)
+        items = [_convert(h, v, _join(path, i), problems) for i, (h, v) in enumerate(zip(item_hints, value))]
+        return _MISSING if len(problems) > before else tuple(items)
+    if hint is float:
+        if isinstance(value, (int, float)) and not isinstance(value, bool):
+            return float(value)
+        problems.append((path, f"must be a number, got {type(value).__name__} {value!r}"))
+        return _MISSING
+    if hint is int:
+        if isinstance(value, int) and not isinstance(value, bool):
+            return value
+        if isinstance(value, float) and value.is_integer():
+            return int(value)
+        problems.append((path, f"must be a whole number, got {type(value).__name__} {value!r}"))
+        return _MISSING
+    if hint is bool:
+        if isinstance(value, bool):
+            return value
+        problems.append((path, f"must be true or false, got {value!r}"))
+        return _MISSING
+    if hint is str:
+        if isinstance(value, str):
+            return value
+        problems.append((path, f"must be a string, got {type(value).__name__} {value!r}"))
+        return _MISSING
+    raise TypeError(f"unsupported type hint {hint!r} at {path}")
+
+
+def _build(cls: type, data: Any, path: str, problems: list[Problem]) -> Any:
+    if data is None:
+        data = {}
+    if isinstance(data, cls):
+        return data
+    if not isinstance(data, dict):
+        problems.append((path, f"must be a mapping of {cls.__name__} fields, got {type(data).__name__} {data!r}"))
+        return _MISSING
+    hints = typing.get_type_hints(cls)
+    fields = {f.name: f for f in dataclasses.fields(cls) if f.init}
+    before = len(problems)
+    for key in data:
+        if key not in fields:
+            close = difflib.get_close_matches(str(key), list(fields), n=3, cutoff=0.6)
+            hint = f"; did you mean {' or '.join(repr(c) for c in close)}?" if close else ""
+            problems.append((_join(path, key), f"unknown key{hint} (allowed: {', '.join(fields)})"))
+    kwargs = {}
+    for name, f in fields.items():
+        if name in data:
+            value = _convert(hints[name], data[name], _join(path, name), problems)
+            if value is not _MISSING:
+                kwargs[name] = value
+        elif f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING:
+            problems.append((_join(path, name), f"missing; {_type_name(hints[name])} is required"))
+    if len(problems) > before:
+        return _MISSING
+    try:
+        return cls(**kwargs)
+    except Exception as err:  # the packages' ParameterError (duck-typed on .problems)
+        found = getattr(err, "problems", None)
+        if not found:
+            raise
+        problems.extend((_join(path, field) if field else path, msg) for field, msg in found)
+        return _MISSING
+
+
+def build(cls: type, data: Any, path: str = "") -> Any:
+    """Build dataclass ``cls`` from nested ``data``; raise :class:`SchemaProblems` listing all problems."""
+    problems: list[Problem] = []
+    obj = _build(cls, data, path, problems)
+    if problems:
+        raise SchemaProblems(problems)
+    return obj
+
+
+def to_plain(obj: Any) -> Any:
+    """A dataclass tree as YAML-ready builtins (tuples become lists), every default filled in."""
+    if dataclasses.is_dataclass(obj) and not isinstance(obj, type):
+        return {f.name: to_plain(getattr(obj, f.name)) for f in dataclasses.fields(obj) if f.init}
+    if isinstance(obj, (list, tuple)):
+        return [to_plain(v) for v in obj]
+    return obj
+
+
+def field_hint(cls: type, dotted: str) -> Any:
+    """The type hint at ``dotted`` below dataclass ``cls`` (list indices allowed), or ``_MISSING``."""
+    hint: Any = cls
+    for part in dotted.split("."):
+        origin = get_origin(hint)
+        if dataclasses.is_dataclass(hint):
+            hints = typing.get_type_hints(hint)
+            if part not in hints:
+                return _MISSING
+            hint = hints[part]
+        elif origin is tuple and part.isdigit():
+            args = get_args(hint)
+            hint = args[0] if len(args) == 2 and args[1] is Ellipsis else args[int(part)]
+        else:
+            return _MISSING
+    return hint
