@@ -1,1 +1,16 @@
-"""Python port of the pneumatic-muscle arm: valves, chambers, McKibben muscles, joint and PD."""
+"""Python port of the pneumatic-muscle arm: valves, chambers, McKibben muscles, joint and PD.
+
+``import plant`` registers the Gymnasium environment ``PamArm-v0`` (:class:`plant.env.PamArmEnv`).
+"""
+from plant.errors import ParameterError, PlantDivergedError
+from plant.pd import PDController, PDParams
+from plant.system import PamArm, PlantParams, step
+
+import gymnasium as _gymnasium
+
+if "PamArm-v0" not in _gymnasium.registry:
+    _gymnasium.register(id="PamArm-v0", entry_point="plant.env:PamArmEnv",
+                        max_episode_steps=10_000)
+
+__all__ = ["ParameterError", "PlantDivergedError", "PDController", "PDParams", "PamArm",
+           "PlantParams", "step"]

@@ -1,0 +1,80 @@
+"""PD outer loop: joint-angle error to the muscles' pressure difference.
+
+Law (discrete, one call per control tick ``dt``)::
+
+    e[k]  = theta_d[k] - theta[k]
+    d[k]  = d[k-1] + dt / (T_f + dt) ((e[k] - e[k-1]) / dt - d[k-1])   (first-order filtered
+                                                                       derivative, backward Euler)
+    u[k]  = clip(kp e[k] + kd d[k], -u_max, u_max)
+
+The first call after :meth:`PDController.reset` has no previous error: its derivative is zero
+(no derivative kick). The pressure controller applies ``P1* = P0 + u``, ``P2* = P0 - u``.
+"""
+from __future__ import annotations
+
+import dataclasses
+import math
+
+from plant.errors import ParameterError, check_non_negative, check_positive
+
+
+@dataclasses.dataclass(frozen=True)
+class PDParams:
+    """PD gains, derivative filter and saturation."""
+
+    kp: float = 1.0e6                       #: [Pa/rad] proportional gain
+    kd: float = 3.0e4                       #: [Pa s/rad] derivative gain
+    derivative_filter_time_s: float = 0.01  #: [s] T_f, time constant of the derivative filter
+    max_pressure_difference_pa: float = 3.0e5  #: [Pa] u_max, saturation of |u|
+
+    def __post_init__(self):
+        problems: list[tuple[str, str]] = []
+        check_non_negative(problems, "kp", self.kp, "Pa/rad")
+        check_non_negative(problems, "kd", self.kd, "Pa s/rad")
+        check_non_negative(problems, "derivative_filter_time_s", self.derivative_filter_time_s,
+                           "s")
+        check_positive(problems, "max_pressure_difference_pa", self.max_pressure_difference_pa,
+                       "Pa")
+        if problems:
+            raise ParameterError(problems)
+
+
+class PDController:
+    """Stateful PD controller (see the module docstring for the law).
+
+    Parameters
+    ----------
+    params : PDParams
+        Gains, filter and saturation.
+    dt_s : float
+        Control tick [s].
+    """
+
+    def __init__(self, params: PDParams, dt_s: float = 1e-3):
+        if not (math.isfinite(dt_s) and dt_s > 0):
+            raise ParameterError([("dt_s", f"must be > 0 s, got {dt_s!r}")])
+        self.params = params
+        self.dt_s = float(dt_s)
+        self._alpha = self.dt_s / (params.derivative_filter_time_s + self.dt_s)
+        self.reset()
+
+    def reset(self) -> None:
+        """Forget the previous error and the filtered derivative."""
+        self._previous_error = math.nan
+        self._derivative = 0.0
+
+    def command(self, desired_angle_rad: float, measured_angle_rad: float) -> float:
+        """Pressure difference ``u`` [Pa] for this tick, saturated to ``+-u_max``."""
+        error = float(desired_angle_rad) - float(measured_angle_rad)
+        if self._previous_error == self._previous_error:  # not NaN: a previous error exists
+            raw = (error - self._previous_error) / self.dt_s
+            self._derivative += self._alpha * (raw - self._derivative)
+        self._previous_error = error
+        p = self.params
+        u = p.kp * error + p.kd * self._derivative
+        limit = p.max_pressure_difference_pa
+        if u > limit:
+            return limit
+        if u < -limit:
+            return -limit
+        return u

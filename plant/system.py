@@ -1,0 +1,355 @@
+"""The whole plant cascade as one pure step function and a stateful shell around it.
+
+One control tick of length ``dt`` (1 ms by default)::
+
+    u --> set points P1* = clip(P0 + u, 0, Ps), P2* = clip(P0 - u, 0, Ps)
+      --> per substep h = dt / substeps:
+            pressure controller (bang-bang or PWM, held over the substep) --> valve commands
+            integrate (rk4) the vector field
+              valve openings  y' = (command - y) / tau_switch
+              chambers        p' = (n R T / V) mdot - (n p / V) dV/dt     (ISO 6358 mdot)
+              muscles         F = Tondu-Lopez force (+ damping), V = Chou-Hannaford volume
+              arm             J theta'' = r (F1 - F2) - friction - gravity + end stops
+
+The state is a flat float64 vector (names in :data:`STATE_NAMES`); the parameters are packed
+once from the frozen :class:`PlantParams` into a float64 vector (:func:`pack_params`). The tick
+is one numba-compiled kernel, :func:`tick_kernel`; :func:`step` (pure) and :class:`PamArm`
+(stateful) both call it, so they give identical results.
+"""
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numba
+import numpy as np
+
+from plant.arm import ArmParams, joint_acceleration
+from plant.chamber import ChamberParams, pressure_rate
+from plant.errors import ParameterError, PlantDivergedError
+from plant.integrator import IntegratorParams
+from plant.muscle import MuscleParams, muscle_force, muscle_volume
+from plant.pressure_controller import (PressureControllerParams, bang_bang_command,
+                                       pwm_pulse_substeps)
+from plant.valve import ValveParams, mass_flow
+
+
+@dataclasses.dataclass(frozen=True)
+class PlantParams:
+    """Every parameter of the plant (config section ``plant:``).
+
+    The mean pressure P0 lives in ``pressure_controller.mean_pressure_gauge_pa`` (it is the
+    offset of the set points the pressure controller tracks); the supply pressure in
+    ``valve.supply_pressure_gauge_pa``.
+    """
+
+    muscle: MuscleParams = dataclasses.field(default_factory=MuscleParams)
+    valve: ValveParams = dataclasses.field(default_factory=ValveParams)
+    chamber: ChamberParams = dataclasses.field(default_factory=ChamberParams)
+    pressure_controller: PressureControllerParams = dataclasses.field(
+        default_factory=PressureControllerParams)
+    arm: ArmParams = dataclasses.field(default_factory=ArmParams)
+    integrator: IntegratorParams = dataclasses.field(default_factory=IntegratorParams)
+
+    def __post_init__(self):
+        problems: list[tuple[str, str]] = []
+        supply = self.valve.supply_pressure_gauge_pa
+        p0 = self.pressure_controller.mean_pressure_gauge_pa
+        if p0 > supply:
+            problems.append(("pressure_controller.mean_pressure_gauge_pa",
+                             f"must be <= valve.supply_pressure_gauge_pa = {supply} Pa, "
+                             f"got {p0!r}"))
+        eps_max = self.muscle.max_contraction
+        if self.arm.pre_contraction >= eps_max:
+            problems.append(("arm.pre_contraction",
+                             f"must be < the muscle's maximum contraction {eps_max:.4f} "
+                             f"(else the muscles pull nothing at theta = 0), "
+                             f"got {self.arm.pre_contraction!r}"))
+        if problems:
+            raise ParameterError(problems)
+
+
+#: names of the entries of the flat state vector (pressures absolute, set points gauge)
+STATE_NAMES = (
+    "time_s", "angle_rad", "velocity_rad_s", "pressure1_pa", "pressure2_pa",
+    "inlet1_opening", "exhaust1_opening", "inlet2_opening", "exhaust2_opening",
+    "valve1_command", "valve2_command", "setpoint1_gauge_pa", "setpoint2_gauge_pa",
+    "pwm_pulse1_substeps", "pwm_pulse2_substeps", "pwm_phase_substeps",
+)
+S_TIME, S_ANGLE, S_VELOCITY, S_P1, S_P2 = 0, 1, 2, 3, 4
+S_IN1, S_EX1, S_IN2, S_EX2 = 5, 6, 7, 8
+S_CMD1, S_CMD2, S_SP1, S_SP2 = 9, 10, 11, 12
+S_PULSE1, S_PULSE2, S_PHASE = 13, 14, 15
+#: the integrated part of the state is state[ODE_START:ODE_STOP] (angle ... exhaust2_opening)
+ODE_START, ODE_STOP = 1, 9
+N_ODE = ODE_STOP - ODE_START
+
+# Indices of the packed parameter vector (see pack_params).
+(P_R0, P_ALPHA0, P_K, P_L0, P_C_CON, P_C_REL,
+ P_SUPPLY_ABS, P_C_SONIC, P_B, P_X_LAM, P_TAU_VALVE,
+ P_V_DEAD, P_N, P_T, P_ATM,
+ P_P0, P_KIND, P_DEADBAND, P_PWM_PERIOD, P_PWM_MIN, P_PWM_FULL,
+ P_PULLEY, P_EPS0, P_J, P_GRAV, P_VISC, P_COUL, P_COUL_W, P_LIMIT, P_STOP_K, P_STOP_C,
+ P_METHOD, P_SUBSTEPS, N_PARAMS) = range(34)
+
+
+def pack_params(params: PlantParams) -> np.ndarray:
+    """Pack the frozen parameter tree into the float64 vector the tick kernel reads."""
+    m, v, c = params.muscle, params.valve, params.chamber
+    pc, a, i = params.pressure_controller, params.arm, params.integrator
+    values = [
+        m.radius_m, m.braid_angle_rad, m.end_cap_k, m.nominal_length_m,
+        m.damping_contraction_n_s_m, m.damping_relaxation_n_s_m,
+        v.supply_pressure_gauge_pa + c.atmospheric_pressure_pa, v.sonic_conductance_m3_s_pa,
+        v.critical_pressure_ratio, v.laminar_pressure_ratio, v.switching_time_s,
+        c.dead_volume_m3, c.polytropic_index, c.air_temperature_k, c.atmospheric_pressure_pa,
+        pc.mean_pressure_gauge_pa, float(pc.kind_code), pc.deadband_pa, pc.pwm_period_s,
+        pc.pwm_min_pulse_s, pc.pwm_full_duty_error_pa,
+        a.pulley_radius_m, a.pre_contraction, a.inertia_kg_m2, a.gravity_torque_amplitude_n_m,
+        a.viscous_friction_n_m_s_rad, a.coulomb_friction_n_m, a.coulomb_smoothing_rad_s,
+        a.angle_limit_rad, a.end_stop_stiffness_n_m_rad, a.end_stop_damping_n_m_s_rad,
+        float(i.method_code), float(i.substeps),
+    ]
+    assert len(values) == N_PARAMS
+    return np.array(values, dtype=np.float64)
+
+
+def initial_state(params: PlantParams, angle_rad: float = 0.0) -> np.ndarray:
+    """State at rest at ``angle_rad``, both pressures at P0, valves closed."""
+    state = np.zeros(len(STATE_NAMES))
+    p0 = params.pressure_controller.mean_pressure_gauge_pa
+    atm = params.chamber.atmospheric_pressure_pa
+    state[S_ANGLE] = angle_rad
+    state[S_P1] = state[S_P2] = p0 + atm
+    state[S_SP1] = state[S_SP2] = p0
+    return state
+
+
+@numba.njit(cache=True)
+def vector_field(x, command1, command2, p, out):
+    """Time derivative of the integrated state ``x`` (angle ... exhaust2_opening) into ``out``.
+
+    ``command1``, ``command2`` are the valve commands (+1 fill, 0 hold, -1 exhaust).
+    """
+    angle = x[0]
+    velocity = x[1]
+    p1 = x[2]
+    p2 = x[3]
+    ratio = p[P_PULLEY] / p[P_L0]
+    eps1 = p[P_EPS0] + ratio * angle
+    eps2 = p[P_EPS0] - ratio * angle
+    eps_rate1 = ratio * velocity
+    eps_rate2 = -eps_rate1
+    atm = p[P_ATM]
+    force1 = muscle_force(p1 - atm, eps1, eps_rate1, p[P_R0], p[P_ALPHA0], p[P_K], p[P_L0],
+                          p[P_C_CON], p[P_C_REL])
+    force2 = muscle_force(p2 - atm, eps2, eps_rate2, p[P_R0], p[P_ALPHA0], p[P_K], p[P_L0],
+                          p[P_C_CON], p[P_C_REL])
+    out[0] = velocity
+    out[1] = joint_acceleration(angle, velocity, force1, force2, p[P_PULLEY], p[P_J], p[P_GRAV],
+                                p[P_VISC], p[P_COUL], p[P_COUL_W], p[P_LIMIT], p[P_STOP_K],
+                                p[P_STOP_C])
+    supply = p[P_SUPPLY_ABS]
+    temperature = p[P_T]
+    for j in range(2):
+        pressure = p1 if j == 0 else p2
+        eps = eps1 if j == 0 else eps2
+        eps_rate = eps_rate1 if j == 0 else eps_rate2
+        inlet = x[4 + 2 * j]
+        exhaust = x[5 + 2 * j]
+        volume, slope = muscle_volume(eps, p[P_R0], p[P_ALPHA0], p[P_L0])
+        flow = (inlet * mass_flow(supply, pressure, temperature, p[P_C_SONIC], p[P_B],
+                                  p[P_X_LAM])
+                - exhaust * mass_flow(pressure, atm, temperature, p[P_C_SONIC], p[P_B],
+                                      p[P_X_LAM]))
+        out[2 + j] = pressure_rate(pressure, flow, volume + p[P_V_DEAD], slope * eps_rate,
+                                   p[P_N], temperature)
+        command = command1 if j == 0 else command2
+        out[4 + 2 * j] = ((1.0 if command > 0.0 else 0.0) - inlet) / p[P_TAU_VALVE]
+        out[5 + 2 * j] = ((1.0 if command < 0.0 else 0.0) - exhaust) / p[P_TAU_VALVE]
+
+
+@numba.njit(cache=True)
+def tick_kernel(state, command_pa, p, dt):
+    """Advance ``state`` in place by one control tick of ``dt`` [s] under the pressure
+    difference ``command_pa`` [Pa]; return True while every entry stays finite."""
+    supply_gauge = p[P_SUPPLY_ABS] - p[P_ATM]
+    sp1 = min(max(p[P_P0] + command_pa, 0.0), supply_gauge)
+    sp2 = min(max(p[P_P0] - command_pa, 0.0), supply_gauge)
+    if command_pa != command_pa:  # NaN passes min/max unnoticed; let it show in the state
+        sp1 = command_pa
+        sp2 = command_pa
+    state[S_SP1] = sp1
+    state[S_SP2] = sp2
+    substeps = int(p[P_SUBSTEPS])
+    h = dt / substeps
+    atm = p[P_ATM]
+    pwm = p[P_KIND] == 1.0
+    period_substeps = max(1.0, math.floor(p[P_PWM_PERIOD] / h + 0.5))
+    min_pulse_substeps = math.ceil(p[P_PWM_MIN] / h - 1e-9)
+    x = state[ODE_START:ODE_STOP].copy()
+    k1 = np.empty(N_ODE)
+    k2 = np.empty(N_ODE)
+    k3 = np.empty(N_ODE)
+    k4 = np.empty(N_ODE)
+    tmp = np.empty(N_ODE)
+    c1 = 0.0
+    c2 = 0.0
+    for _ in range(substeps):
+        e1 = sp1 - (x[2] - atm)
+        e2 = sp2 - (x[3] - atm)
+        if pwm:
+            phase = state[S_PHASE]
+            if phase == 0.0:
+                state[S_PULSE1] = pwm_pulse_substeps(e1, p[P_PWM_FULL], period_substeps,
+                                                     min_pulse_substeps)
+                state[S_PULSE2] = pwm_pulse_substeps(e2, p[P_PWM_FULL], period_substeps,
+                                                     min_pulse_substeps)
+            pulse1 = state[S_PULSE1]
+            pulse2 = state[S_PULSE2]
+            c1 = (1.0 if pulse1 > 0.0 else -1.0) if phase < abs(pulse1) else 0.0
+            c2 = (1.0 if pulse2 > 0.0 else -1.0) if phase < abs(pulse2) else 0.0
+            phase += 1.0
+            state[S_PHASE] = 0.0 if phase >= period_substeps else phase
+        else:
+            c1 = bang_bang_command(e1, p[P_DEADBAND])
+            c2 = bang_bang_command(e2, p[P_DEADBAND])
+        if p[P_METHOD] == 0.0:
+            vector_field(x, c1, c2, p, k1)
+            for j in range(N_ODE):
+                tmp[j] = x[j] + 0.5 * h * k1[j]
+            vector_field(tmp, c1, c2, p, k2)
+            for j in range(N_ODE):
+                tmp[j] = x[j] + 0.5 * h * k2[j]
+            vector_field(tmp, c1, c2, p, k3)
+            for j in range(N_ODE):
+                tmp[j] = x[j] + h * k3[j]
+            vector_field(tmp, c1, c2, p, k4)
+            for j in range(N_ODE):
+                x[j] = x[j] + (h / 6.0) * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
+        else:
+            vector_field(x, c1, c2, p, k1)
+            for j in range(N_ODE):
+                x[j] = x[j] + h * k1[j]
+    state[ODE_START:ODE_STOP] = x
+    state[S_CMD1] = c1
+    state[S_CMD2] = c2
+    state[S_TIME] += dt
+    for j in range(state.shape[0]):
+        if not math.isfinite(state[j]):
+            return False
+    return True
+
+
+def _check_dt(dt_s: float) -> float:
+    if not (isinstance(dt_s, (int, float)) and math.isfinite(dt_s) and dt_s > 0):
+        raise ParameterError([("dt_s", f"must be > 0 s, got {dt_s!r}")])
+    return float(dt_s)
+
+
+def _diverged(state: np.ndarray) -> PlantDivergedError:
+    values = ", ".join(f"{name}={value:.6g}" for name, value in zip(STATE_NAMES, state))
+    return PlantDivergedError(
+        f"plant state stopped being finite at t = {state[S_TIME]:.6f} s: {values}")
+
+
+def step(state: np.ndarray, command_pa: float, params: PlantParams, dt: float) -> np.ndarray:
+    """Pure one-tick step: ``state`` is not modified, the next state is returned.
+
+    Parameters
+    ----------
+    state : numpy.ndarray
+        Flat state vector (:data:`STATE_NAMES`).
+    command_pa : float
+        Pressure difference u [Pa]; set points ``P0 +- u`` clipped to [0, supply] gauge.
+    params : PlantParams
+        Plant parameters (packed on every call: use :class:`PamArm` in loops).
+    dt : float
+        Control tick [s].
+
+    Returns
+    -------
+    numpy.ndarray
+        The state one tick later.
+
+    Raises
+    ------
+    PlantDivergedError
+        If an entry of the new state is not finite.
+    """
+    new_state = np.array(state, dtype=np.float64, copy=True)
+    if not tick_kernel(new_state, float(command_pa), pack_params(params), _check_dt(dt)):
+        raise _diverged(new_state)
+    return new_state
+
+
+class PamArm:
+    """Stateful pneumatic-muscle arm: one :meth:`tick` per control period.
+
+    Parameters
+    ----------
+    params : PlantParams, optional
+        Plant parameters; defaults to ``PlantParams()``.
+    dt_s : float
+        Control tick [s] (1 ms by default).
+
+    Notes
+    -----
+    Angles in radians, positive in the direction muscle 1 pulls; a positive pressure difference
+    (``P1 > P2``) turns the arm towards positive angles. Pressures reported as gauge [Pa].
+    """
+
+    state_names = STATE_NAMES
+
+    def __init__(self, params: PlantParams | None = None, dt_s: float = 1e-3):
+        self.params = PlantParams() if params is None else params
+        self.dt_s = _check_dt(dt_s)
+        self._packed = pack_params(self.params)
+        self._atmosphere_pa = self.params.chamber.atmospheric_pressure_pa
+        self._state = initial_state(self.params, 0.0)
+
+    def reset(self, angle_rad: float = 0.0) -> None:
+        """Start at rest at ``angle_rad``, pressures at the P0 set points, time zero."""
+        self._state = initial_state(self.params, float(angle_rad))
+
+    def tick(self, pressure_difference_pa: float) -> None:
+        """Advance one control tick under the pressure difference u [Pa].
+
+        Raises
+        ------
+        PlantDivergedError
+            If the state stops being finite (the message names the time and the state).
+        """
+        if not tick_kernel(self._state, float(pressure_difference_pa), self._packed, self.dt_s):
+            raise _diverged(self._state)
+
+    @property
+    def time_s(self) -> float:
+        """Simulated time [s]."""
+        return float(self._state[S_TIME])
+
+    @property
+    def angle_rad(self) -> float:
+        """Joint angle [rad]."""
+        return float(self._state[S_ANGLE])
+
+    @property
+    def velocity_rad_s(self) -> float:
+        """Joint angular velocity [rad/s]."""
+        return float(self._state[S_VELOCITY])
+
+    @property
+    def pressures_gauge_pa(self) -> tuple[float, float]:
+        """Gauge pressures (p1, p2) [Pa]."""
+        atm = self._atmosphere_pa
+        return float(self._state[S_P1] - atm), float(self._state[S_P2] - atm)
+
+    @property
+    def setpoints_gauge_pa(self) -> tuple[float, float]:
+        """Gauge pressure set points (p1*, p2*) [Pa] of the last tick."""
+        return float(self._state[S_SP1]), float(self._state[S_SP2])
+
+    @property
+    def state(self) -> np.ndarray:
+        """Copy of the flat state vector (names in :attr:`state_names`)."""
+        return self._state.copy()
