@@ -1,0 +1,229 @@
+"""The lock-step cerebellar controller: one BindsNET step per call.
+
+Per call of :meth:`CerebellarController.step` (DESIGN.md, "The way a millisecond travels")::
+
+    (desired, measured) --MF delay--> MF encoder --+
+                                                   +--> one network step --> DCN decoder --> u [Pa]
+    teaching error     --IO delay--> IO encoder --+
+
+The delays are ring buffers of the encoder inputs (``delays.mf_delay_ms``,
+``delays.io_delay_ms``, multiples of dt); before a buffer has filled it yields zero state / zero
+error. One seed becomes three independent streams (``numpy.random.SeedSequence.spawn``): the MF
+draws, the IO draws and the initial weights (a ``torch.Generator``).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import torch
+
+from cerebellum_snn.decoding import DcnDecoder
+from cerebellum_snn.encoding import MossyFibreEncoder, OliveEncoder
+from cerebellum_snn.engines import ENGINES
+from cerebellum_snn.network import LAYER_NAMES, build_network
+from cerebellum_snn.params import CerebellumParams
+
+__all__ = ["CerebellarController"]
+
+
+class _Delay:
+    """Fixed delay of ``n`` steps for a vector of floats (n = 0: pass-through)."""
+
+    def __init__(self, n_steps: int, width: int) -> None:
+        self.buffer = np.zeros((n_steps, width))
+        self.index = 0
+
+    def reset(self) -> None:
+        self.buffer[:] = 0.0
+        self.index = 0
+
+    def push(self, value: np.ndarray) -> np.ndarray:
+        if self.buffer.shape[0] == 0:
+            return value
+        out = self.buffer[self.index].copy()
+        self.buffer[self.index] = value
+        self.index = (self.index + 1) % self.buffer.shape[0]
+        return out
+
+
+def _delay_steps(delay_ms: float, dt_ms: float, name: str) -> int:
+    n = round(delay_ms / dt_ms)
+    if abs(n * dt_ms - delay_ms) > 1e-9 * max(1.0, delay_ms):
+        raise ValueError(f"delays.{name} = {delay_ms} ms is not a multiple of dt = {dt_ms} ms")
+    return n
+
+
+class CerebellarController:
+    """A BindsNET cerebellum as a feed-forward controller, advanced one step per call.
+
+    Parameters
+    ----------
+    params : CerebellumParams
+        The whole cerebellum's configuration.
+    dt_ms : float
+        Network step [ms]; 1.0 or 0.5 in the experiments.
+    seed : int
+        Seeds the MF and IO spike draws and the initial GR->PK weights.
+
+    Attributes
+    ----------
+    network : bindsnet.network.Network
+        The network (layers ``mf io gr pk dcn``), the source of truth for all neural state.
+    last_spikes : dict of str to numpy.ndarray
+        This step's spikes per layer name, 1-D bool arrays.
+    """
+
+    def __init__(self, params: CerebellumParams, dt_ms: float = 1.0, seed: int = 0) -> None:
+        if not (isinstance(dt_ms, (int, float)) and math.isfinite(dt_ms) and dt_ms > 0):
+            raise ValueError(f"dt_ms must be > 0 ms, got {dt_ms!r}")
+        self.params = params
+        self.dt_ms = float(dt_ms)
+        self.seed = seed
+        mf_seq, io_seq, w_seq = np.random.SeedSequence(seed).spawn(3)
+        generator = torch.Generator().manual_seed(int(w_seq.generate_state(1, dtype=np.uint64)[0] >> 1))
+        self.parts = build_network(params, self.dt_ms, generator)
+        self.network = self.parts.network
+        self.mf_encoder = MossyFibreEncoder(params.sizes, params.encoding, self.dt_ms, np.random.default_rng(mf_seq))
+        self.io_encoder = OliveEncoder(params.sizes, params.encoding, self.dt_ms, np.random.default_rng(io_seq))
+        self.decoder = DcnDecoder(params.sizes, params.decoding, self.dt_ms)
+        self._mf_delay = _Delay(_delay_steps(params.delays.mf_delay_ms, self.dt_ms, "mf_delay_ms"), 4)
+        self._io_delay = _Delay(_delay_steps(params.delays.io_delay_ms, self.dt_ms, "io_delay_ms"), 1)
+        self._engine = ENGINES[params.engine]
+        self._state_in = np.zeros(4)
+        self._error_in = np.zeros(1)
+        self.command_pa = 0.0  #: last command returned by :meth:`step` [Pa]
+        self.reset()
+
+    # ------------------------------------------------------------------ lifecycle
+    def reset(self) -> None:
+        """Reset neuron state, rule traces, delay buffers and the decoder filter; keep weights."""
+        self.network.reset_state_variables()
+        self.parts.rule.reset_state_variables()
+        self.decoder.reset()
+        self._mf_delay.reset()
+        self._io_delay.reset()
+        self.command_pa = 0.0
+        self.last_spikes = {name: np.zeros(self.network.layers[name].n, dtype=bool) for name in LAYER_NAMES}
+
+    @property
+    def learning(self) -> bool:
+        """Whether GR->PK plasticity is on. Switching it on restarts the rule's traces."""
+        return bool(self.network.learning)
+
+    @learning.setter
+    def learning(self, on: bool) -> None:
+        on = bool(on)
+        if on and not self.network.learning:
+            # BindsNET does not call the rule while learning is off, so its traces went stale
+            self.parts.rule.reset_state_variables()
+        self.network.train(on)
+
+    @property
+    def gr_pk_weights(self) -> torch.Tensor:
+        """The live GR x PK weight tensor [mV] (``w[i, j]``: GR i -> PK j)."""
+        return self.parts.gr_pk.w
+
+    # ------------------------------------------------------------------ one step
+    def step(
+        self,
+        desired: tuple[float, float],
+        measured: tuple[float, float],
+        teaching_error: float,
+    ) -> float:
+        """Advance the network by one step and return the feed-forward command.
+
+        Parameters
+        ----------
+        desired, measured : (float, float)
+            Joint angle [rad] and angular velocity [rad/s].
+        teaching_error : float
+            Dimensionless teaching error: > 0 asks for more agonist output; ``|e| >= 1`` drives
+            the IO cells of that sign at their maximum rate, 0 leaves them at baseline.
+
+        Returns
+        -------
+        float
+            Pressure-difference command [Pa], positive = agonist.
+
+        Raises
+        ------
+        ValueError
+            If an input is not finite.
+        """
+        s = self._state_in
+        s[0], s[1] = desired
+        s[2], s[3] = measured
+        self._error_in[0] = teaching_error
+        if not (np.isfinite(s).all() and math.isfinite(self._error_in[0])):
+            raise ValueError(f"non-finite cerebellum input: desired={desired}, measured={measured}, teaching_error={teaching_error}")
+        x = self._mf_delay.push(s)
+        e = self._io_delay.push(self._error_in)
+        mf = self.mf_encoder.encode((x[0], x[1]), (x[2], x[3]))
+        io = self.io_encoder.encode(e[0])
+        self._engine(self.parts, torch.from_numpy(mf).unsqueeze(0), torch.from_numpy(io).unsqueeze(0))
+        parts = self.parts
+        spikes = {
+            "mf": mf,
+            "io": io,
+            "gr": parts.gr.s[0].numpy(),
+            "pk": parts.pk.s[0].numpy(),
+            "dcn": parts.dcn.s[0].numpy(),
+        }
+        self.last_spikes = spikes
+        self.command_pa = self.decoder.decode(spikes["dcn"])
+        return self.command_pa
+
+    # ------------------------------------------------------------------ persistence
+    def state_dict(self) -> dict:
+        """Learned weights and everything needed to resume exactly.
+
+        Keys: ``gr_pk_weights`` (the learned weights), ``network`` (BindsNET ``state_dict``:
+        all weights and neuron state), ``traces`` (the rule's, or None), ``decoder`` (filtered
+        rates), ``delays`` and ``rng`` (encoder generator states). Only tensors, numbers and
+        strings, so ``torch.load(..., weights_only=True)`` reads it.
+        """
+        rule = self.parts.rule
+        return {
+            "gr_pk_weights": self.gr_pk_weights.detach().clone(),
+            "network": {k: v.detach().clone() for k, v in self.network.state_dict().items()},
+            "traces": None if rule.trace_slow is None else (rule.trace_slow.clone(), rule.trace_fast.clone()),
+            "decoder": torch.tensor([self.decoder.rate_agonist_hz, self.decoder.rate_antagonist_hz], dtype=torch.float64),
+            "delays": {
+                "mf": (torch.from_numpy(self._mf_delay.buffer.copy()), self._mf_delay.index),
+                "io": (torch.from_numpy(self._io_delay.buffer.copy()), self._io_delay.index),
+            },
+            "rng": {
+                "mf": self.mf_encoder.rng.bit_generator.state,
+                "io": self.io_encoder.rng.bit_generator.state,
+            },
+            "learning": self.learning,
+        }
+
+    def load_state_dict(self, state: dict) -> None:
+        """Restore :meth:`state_dict` output. Only ``gr_pk_weights`` is required; the other keys,
+        when present, restore the full state so that a run continues exactly."""
+        w = state["gr_pk_weights"]
+        if tuple(w.shape) != tuple(self.gr_pk_weights.shape):
+            raise ValueError(f"gr_pk_weights has shape {tuple(w.shape)}, expected {tuple(self.gr_pk_weights.shape)}")
+        if "network" in state:
+            self.network.load_state_dict(state["network"])
+        self.gr_pk_weights.copy_(w)
+        rule = self.parts.rule
+        if state.get("traces") is not None:
+            rule._ensure_state()
+            rule.trace_slow.copy_(state["traces"][0])
+            rule.trace_fast.copy_(state["traces"][1])
+        if "decoder" in state:
+            self.decoder.rate_agonist_hz, self.decoder.rate_antagonist_hz = (float(v) for v in state["decoder"])
+        if "delays" in state:
+            for name, delay in (("mf", self._mf_delay), ("io", self._io_delay)):
+                buf, index = state["delays"][name]
+                delay.buffer[:] = buf.numpy()
+                delay.index = int(index)
+        if "rng" in state:
+            self.mf_encoder.rng.bit_generator.state = state["rng"]["mf"]
+            self.io_encoder.rng.bit_generator.state = state["rng"]["io"]
+        if "learning" in state:
+            self.network.train(bool(state["learning"]))

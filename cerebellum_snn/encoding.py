@@ -1,0 +1,124 @@
+"""Encoders: joint state -> mossy-fibre spikes, teaching error -> inferior-olive spikes.
+
+Mossy fibres (four equal groups: desired angle, desired velocity, measured angle, measured
+velocity; ``n = sizes.mf / 4`` each). Fibre i of a group has its centre ``c_i`` evenly spaced
+over the configured range and fires with probability ``r_i dt`` per step::
+
+    r_i(x) = r_base + (r_max - r_base) exp(-(x - c_i)^2 / (2 sigma^2)),  sigma = rf_width * spacing
+
+(values outside the range are clipped to it, so the edge fibres keep coding saturation).
+Gaussian receptive fields with one Bernoulli draw per step follow the EDLUT cerebellar
+controllers (Luque et al. 2011; Abadia et al. 2021, who use 10 box-shaped fields per variable
+at up to 500 Hz).
+
+Inferior olive (first half agonist, second half antagonist)::
+
+    r_ag  = r0 + (r_max - r0) clip(+e, 0, 1)
+    r_ant = r0 + (r_max - r0) clip(-e, 0, 1)
+
+one Bernoulli draw per step. ``e`` is the dimensionless teaching error computed by the caller.
+The 1-10 Hz range is EDLUT's (Abadia et al. 2021: 1 + 9 (tanh(.)+1)/2 Hz); we use the linear
+ramp so that |e| = 1 is the full rate.
+
+The encoders use numpy and an explicit ``numpy.random.Generator``; they know nothing of torch.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from cerebellum_snn.params import EncodingParams, SizeParams
+
+__all__ = ["MossyFibreEncoder", "OliveEncoder", "receptive_field_centres"]
+
+
+def receptive_field_centres(n: int, value_range: tuple[float, ...]) -> np.ndarray:
+    """``n`` centres evenly spaced over ``[low, high]`` (both ends included)."""
+    low, high = value_range
+    if n == 1:
+        return np.array([(low + high) / 2.0])
+    return np.linspace(low, high, n)
+
+
+class MossyFibreEncoder:
+    """Joint state (rad, rad/s) -> Bernoulli MF spikes with Gaussian receptive fields.
+
+    Parameters
+    ----------
+    sizes, encoding : SizeParams, EncodingParams
+        Layer sizes and the receptive-field parameters.
+    dt_ms : float
+        Step [ms].
+    rng : numpy.random.Generator
+        Source of the Bernoulli draws.
+    """
+
+    def __init__(self, sizes: SizeParams, encoding: EncodingParams, dt_ms: float, rng: np.random.Generator) -> None:
+        n = sizes.mf_per_variable
+        self.n_per_variable = n
+        self.dt_ms = float(dt_ms)
+        self.rng = rng
+        angle_c = receptive_field_centres(n, encoding.angle_range_rad)
+        velocity_c = receptive_field_centres(n, encoding.velocity_range_rad_s)
+        #: centres of all fibres, in group order (desired angle, desired velocity, measured angle,
+        #: measured velocity) [rad or rad/s]
+        self.centres = np.concatenate([angle_c, velocity_c, angle_c, velocity_c])
+        spacing = lambda r: (r[1] - r[0]) / max(n - 1, 1)  # noqa: E731
+        sig_a = encoding.rf_width * spacing(encoding.angle_range_rad)
+        sig_v = encoding.rf_width * spacing(encoding.velocity_range_rad_s)
+        self._inv_sigma = 1.0 / np.repeat([sig_a, sig_v, sig_a, sig_v], n)
+        self._low = np.repeat([encoding.angle_range_rad[0], encoding.velocity_range_rad_s[0]] * 2, n)
+        self._high = np.repeat([encoding.angle_range_rad[1], encoding.velocity_range_rad_s[1]] * 2, n)
+        self._p_base = encoding.mf_baseline_rate_hz * self.dt_ms / 1000.0
+        self._p_span = (encoding.mf_max_rate_hz - encoding.mf_baseline_rate_hz) * self.dt_ms / 1000.0
+        if self._p_base + self._p_span > 1.0:
+            raise ValueError(f"mf_max_rate_hz {encoding.mf_max_rate_hz} Hz exceeds one spike per step at dt {dt_ms} ms")
+        self._x = np.empty(4 * n)
+
+    def probabilities(self, desired: tuple[float, float], measured: tuple[float, float]) -> np.ndarray:
+        """Spike probability of every MF this step."""
+        n = self.n_per_variable
+        x = self._x
+        x[:n] = desired[0]
+        x[n : 2 * n] = desired[1]
+        x[2 * n : 3 * n] = measured[0]
+        x[3 * n :] = measured[1]
+        np.clip(x, self._low, self._high, out=x)
+        z = (x - self.centres) * self._inv_sigma
+        return self._p_base + self._p_span * np.exp(-0.5 * z * z)
+
+    def encode(self, desired: tuple[float, float], measured: tuple[float, float]) -> np.ndarray:
+        """One step of MF spikes (bool array of ``sizes.mf``)."""
+        return self.rng.random(self._x.size) < self.probabilities(desired, measured)
+
+
+class OliveEncoder:
+    """Teaching error (dimensionless) -> Bernoulli IO spikes, agonist half for e > 0.
+
+    Parameters
+    ----------
+    sizes, encoding : SizeParams, EncodingParams
+        Layer sizes and the IO rates.
+    dt_ms : float
+        Step [ms].
+    rng : numpy.random.Generator
+        Source of the Bernoulli draws.
+    """
+
+    def __init__(self, sizes: SizeParams, encoding: EncodingParams, dt_ms: float, rng: np.random.Generator) -> None:
+        self.half = sizes.half
+        self.rng = rng
+        self._p0 = encoding.io_baseline_rate_hz * dt_ms / 1000.0
+        self._p_span = (encoding.io_max_rate_hz - encoding.io_baseline_rate_hz) * dt_ms / 1000.0
+        self._p = np.empty(2 * self.half)
+
+    def probabilities(self, teaching_error: float) -> np.ndarray:
+        """Spike probability of every IO cell this step."""
+        e = min(max(float(teaching_error), -1.0), 1.0)
+        self._p[: self.half] = self._p0 + self._p_span * max(e, 0.0)
+        self._p[self.half :] = self._p0 + self._p_span * max(-e, 0.0)
+        return self._p
+
+    def encode(self, teaching_error: float) -> np.ndarray:
+        """One step of IO spikes (bool array of ``sizes.io``)."""
+        return self.rng.random(self._p.size) < self.probabilities(teaching_error)

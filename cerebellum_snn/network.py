@@ -1,0 +1,169 @@
+"""Builder of the cerebellar BindsNET ``Network`` (Zhang et al. 2021, Sect. 2 and Fig. 2).
+
+Layers (added in this order; names are the keys of ``Network.layers``):
+
+=====  ===================  =====================================================================
+name   BindsNET type        role
+=====  ===================  =====================================================================
+mf     ``Input``            mossy fibres; spikes set each step by the MF encoder (afferent fibres,
+                            not simulated neurons: the paper's MF carry encoded joint state)
+io     ``Input``            inferior olive; spikes set each step by the IO encoder (the teaching
+                            signal is an input to the cerebellum, coded as a stochastic rate)
+gr     ``LIFNodes``         granule cells, conjunctions of MF groups (partition mapping)
+pk     ``LIFNodes``         Purkinje cells, agonist half then antagonist half
+dcn    ``LIFNodes``         deep cerebellar nuclei, agonist half then antagonist half
+=====  ===================  =====================================================================
+
+Connections (``Network.connections`` keys; weights are voltage jumps per spike, mV):
+
+- ``("mf", "gr")`` excitatory, partition mapping: granule cell ``g = a * n_v + b`` takes the
+  desired-angle fibres of angle bin ``a`` and the desired-velocity fibres of velocity bin ``b``
+  (fibre i of a group belongs to bin ``floor(i * n_bins / n_fibres)``), weight ``mf_gr_mv``; the
+  measured-state fibres of the same bins with ``measured_weight * mf_gr_mv``. Each granule cell
+  is one cell of a grid over the (angle, velocity) plane, as in the EDLUT models' conjunctive
+  MF->GR mapping (Abadia et al. 2021), so for a sinusoid the active cells follow its phase.
+- ``("gr", "pk")`` excitatory, dense and plastic, :class:`cerebellum_snn.learning.CerebellarSTDP`
+  (the only plastic synapses, as in the paper), seeded initial weights
+  ``w_init (1 + jitter U(-1, 1))``, clamped to ``[0, w_max]``.
+- ``("io", "pk")`` excitatory, one-to-one (one climbing fibre per Purkinje cell); the IO layer is
+  also the rule's ``teacher``.
+- ``("mf", "dcn")`` excitatory, all-to-all (the DCN's tonic drive, Abadia et al. 2021).
+- ``("pk", "dcn")`` inhibitory, one-to-one (agonist PK -> agonist DCN, antagonist -> antagonist).
+
+BindsNET's ``Network.run`` is synchronous: every connection carries the spikes of the previous
+step, so MF -> GR -> PK -> DCN takes three steps and MF -> DCN one.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import torch
+from bindsnet.network import Network
+from bindsnet.network.nodes import Input, LIFNodes
+from bindsnet.network.topology import Connection
+
+from cerebellum_snn.learning import CerebellarSTDP
+from cerebellum_snn.params import CerebellumParams, LIFParams
+
+__all__ = ["CerebellarNetwork", "build_network", "LAYER_NAMES", "partition_map"]
+
+#: layer names in the order they are added to the network
+LAYER_NAMES = ("mf", "io", "gr", "pk", "dcn")
+
+
+@dataclasses.dataclass
+class CerebellarNetwork:
+    """The built network and handles to its parts (all owned by ``network``)."""
+
+    network: Network
+    mf: Input
+    io: Input
+    gr: LIFNodes
+    pk: LIFNodes
+    dcn: LIFNodes
+    mf_gr: Connection
+    gr_pk: Connection
+    io_pk: Connection
+    mf_dcn: Connection
+    pk_dcn: Connection
+
+    @property
+    def rule(self) -> CerebellarSTDP:
+        """The GR->PK learning rule."""
+        return self.gr_pk.update_rule
+
+
+def _lif(n: int, p: LIFParams) -> LIFNodes:
+    return LIFNodes(
+        n=n,
+        thresh=p.thresh_mv,
+        rest=p.rest_mv,
+        reset=p.reset_mv,
+        refrac=p.refrac_ms,
+        tc_decay=p.tau_membrane_ms,
+    )
+
+
+def partition_map(n_fibres: int, n_bins: int) -> np.ndarray:
+    """Bin of each of ``n_fibres`` consecutive fibres split into ``n_bins`` contiguous bins."""
+    return (np.arange(n_fibres) * n_bins) // n_fibres
+
+
+def _mf_gr_weights(params: CerebellumParams) -> torch.Tensor:
+    sizes, enc, con = params.sizes, params.encoding, params.connectivity
+    n = sizes.mf_per_variable
+    n_a, n_v = enc.gr_grid
+    w = np.zeros((sizes.mf, sizes.gr), dtype=np.float32)
+    gr_angle_bin = np.arange(sizes.gr) // n_v
+    gr_velocity_bin = np.arange(sizes.gr) % n_v
+    angle_bin = partition_map(n, n_a)
+    velocity_bin = partition_map(n, n_v)
+    for group, (bins, gr_bins, scale) in enumerate(
+        [
+            (angle_bin, gr_angle_bin, 1.0),
+            (velocity_bin, gr_velocity_bin, 1.0),
+            (angle_bin, gr_angle_bin, enc.measured_weight),
+            (velocity_bin, gr_velocity_bin, enc.measured_weight),
+        ]
+    ):
+        block = bins[:, None] == gr_bins[None, :]
+        w[group * n : (group + 1) * n] = np.where(block, con.mf_gr_mv * scale, 0.0)
+    return torch.from_numpy(w)
+
+
+def build_network(params: CerebellumParams, dt_ms: float, generator: torch.Generator) -> CerebellarNetwork:
+    """Build the cerebellum from its parameters.
+
+    Parameters
+    ----------
+    params : CerebellumParams
+        Sizes, neurons, connectivity and learning parameters.
+    dt_ms : float
+        Simulation step [ms].
+    generator : torch.Generator
+        Source of the random initial GR->PK weights.
+
+    Returns
+    -------
+    CerebellarNetwork
+        The ``bindsnet.network.Network`` and handles to its layers and connections.
+    """
+    sizes, con, lp = params.sizes, params.connectivity, params.learning
+    net = Network(dt=dt_ms, batch_size=1, learning=True)
+    mf = Input(n=sizes.mf)
+    io = Input(n=sizes.io)
+    gr = _lif(sizes.gr, params.neurons.gr)
+    pk = _lif(sizes.pk, params.neurons.pk)
+    dcn = _lif(sizes.dcn, params.neurons.dcn)
+    for name, layer in zip(LAYER_NAMES, (mf, io, gr, pk, dcn)):
+        net.add_layer(layer, name=name)
+
+    jitter = torch.rand(sizes.gr, sizes.pk, generator=generator, dtype=torch.float64) * 2.0 - 1.0
+    w0 = (lp.w_init * (1.0 + lp.w_init_jitter * jitter)).to(torch.float32)
+    eye = torch.eye(sizes.pk, dtype=torch.float32)
+    mf_gr = Connection(source=mf, target=gr, w=_mf_gr_weights(params))
+    gr_pk = Connection(
+        source=gr,
+        target=pk,
+        w=w0,
+        wmin=0.0,
+        wmax=lp.w_max,
+        update_rule=CerebellarSTDP,
+        nu=(lp.nu0, lp.nu1),
+        teacher=io,
+        tau_kernel=lp.tau_kernel_ms,
+    )
+    io_pk = Connection(source=io, target=pk, w=con.io_pk_mv * eye)
+    mf_dcn = Connection(source=mf, target=dcn, w=torch.full((sizes.mf, sizes.dcn), con.mf_dcn_mv))
+    pk_dcn = Connection(source=pk, target=dcn, w=-con.pk_dcn_inhibition_mv * eye)
+    for (src, tgt), conn in (
+        (("mf", "gr"), mf_gr),
+        (("gr", "pk"), gr_pk),
+        (("io", "pk"), io_pk),
+        (("mf", "dcn"), mf_dcn),
+        (("pk", "dcn"), pk_dcn),
+    ):
+        net.add_connection(conn, source=src, target=tgt)
+    return CerebellarNetwork(net, mf, io, gr, pk, dcn, mf_gr, gr_pk, io_pk, mf_dcn, pk_dcn)

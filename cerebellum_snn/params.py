@@ -1,0 +1,351 @@
+"""Parameters of the spiking cerebellum: frozen, typed, validated, torch-free.
+
+Every group is a frozen dataclass with a default for every field, so the experiment's YAML loader
+can build it from a nested dict by its type hints. Units are in the field names (``_ms``, ``_hz``,
+``_mv``, ``_rad``, ``_pa``) or in a ``#: [unit]`` comment. Time is in milliseconds on the network
+side (BindsNET's convention); joint state in rad and rad/s.
+
+Where the numbers come from is written beside each field and collected in ``docs/cerebellum.md``.
+The paper (Zhang et al. 2021) gives the layer sizes, the neuron model (LIF) and the learning rule
+(Eqs. 1-3); everything else is a modelling choice taken from the EDLUT cerebellar controllers
+(Luque et al. 2011; Abadia et al. 2021) or derived (the drift balance, see
+:attr:`CerebellumParams.balanced_io_baseline_rate_hz`).
+
+Importing this module must not import torch or BindsNET (a test checks it in a subprocess).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import typing
+from dataclasses import field
+
+__all__ = [
+    "ParameterError",
+    "SizeParams",
+    "LIFParams",
+    "NeuronParams",
+    "LearningParams",
+    "EncodingParams",
+    "DecodingParams",
+    "ConnectivityParams",
+    "DelayParams",
+    "CerebellumParams",
+]
+
+Problems = list[tuple[str, str]]
+
+
+class ParameterError(ValueError):
+    """One or more parameters are invalid.
+
+    Parameters
+    ----------
+    problems : list of (str, str)
+        ``(field name, message)`` pairs; the message says what is wrong and what is allowed.
+        A parent group prefixes the names of its children's fields (``"sizes.pk"``).
+    """
+
+    def __init__(self, problems: Problems) -> None:
+        self.problems = list(problems)
+        super().__init__("; ".join(f"{name}: {message}" for name, message in self.problems))
+
+
+def _check_positive(problems: Problems, obj: object, names: tuple[str, ...], unit: str) -> None:
+    for name in names:
+        value = getattr(obj, name)
+        if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
+            problems.append((name, f"must be a finite number > 0 {unit}, got {value!r}"))
+
+
+def _check_non_negative(problems: Problems, obj: object, names: tuple[str, ...], unit: str) -> None:
+    for name in names:
+        value = getattr(obj, name)
+        if not (isinstance(value, (int, float)) and math.isfinite(value) and value >= 0):
+            problems.append((name, f"must be a finite number >= 0 {unit}, got {value!r}"))
+
+
+def _check_range(problems: Problems, name: str, value: tuple[float, ...], unit: str) -> None:
+    if not (
+        isinstance(value, tuple)
+        and len(value) == 2
+        and all(isinstance(v, (int, float)) and math.isfinite(v) for v in value)
+        and value[0] < value[1]
+    ):
+        problems.append((name, f"must be (low, high) with low < high in {unit}, got {value!r}"))
+
+
+def _raise_if(problems: Problems) -> None:
+    if problems:
+        raise ParameterError(problems)
+
+
+@dataclasses.dataclass(frozen=True)
+class SizeParams:
+    """Layer sizes (numbers of cells). Defaults: Zhang et al. 2021, Sect. 2."""
+
+    mf: int = 80  #: mossy fibres: 4 equal groups (desired angle, desired velocity, measured angle, measured velocity)
+    gr: int = 100  #: granule cells: a grid of angle x velocity conjunctions (``encoding.gr_grid``)
+    pk: int = 160  #: Purkinje cells: first half agonist, second half antagonist
+    io: int = 160  #: inferior olive cells: one climbing fibre per Purkinje cell, so io == pk
+    dcn: int = 160  #: deep cerebellar nuclei cells: one PK input each, so dcn == pk
+
+    def __post_init__(self) -> None:
+        problems: Problems = []
+        for name in ("mf", "gr", "pk", "io", "dcn"):
+            value = getattr(self, name)
+            if not (isinstance(value, int) and not isinstance(value, bool) and value > 0):
+                problems.append((name, f"must be an integer > 0 cells, got {value!r}"))
+        if not problems:
+            if self.mf % 4:
+                problems.append(("mf", f"must be a multiple of 4 (one group per coded variable), got {self.mf}"))
+            if self.pk % 2:
+                problems.append(("pk", f"must be even (agonist and antagonist halves), got {self.pk}"))
+            if self.io != self.pk:
+                problems.append(("io", f"must equal pk ({self.pk}): one climbing fibre per Purkinje cell, got {self.io}"))
+            if self.dcn != self.pk:
+                problems.append(("dcn", f"must equal pk ({self.pk}): PK->DCN is one-to-one, got {self.dcn}"))
+        _raise_if(problems)
+
+    @property
+    def mf_per_variable(self) -> int:
+        """Mossy fibres coding each of the four joint-state variables."""
+        return self.mf // 4
+
+    @property
+    def half(self) -> int:
+        """Cells in each (agonist / antagonist) half of PK, IO and DCN."""
+        return self.pk // 2
+
+
+@dataclasses.dataclass(frozen=True)
+class LIFParams:
+    """A BindsNET ``LIFNodes`` population: dv/dt = -(v - rest)/tau + input spikes (mV jumps).
+
+    Defaults are BindsNET's ``LIFNodes`` defaults except the membrane time constant and the
+    refractory period, which are set per population in :class:`NeuronParams`.
+    """
+
+    thresh_mv: float = -52.0  #: spike threshold [mV]
+    rest_mv: float = -65.0  #: resting potential [mV]
+    reset_mv: float = -65.0  #: post-spike reset [mV]
+    refrac_ms: float = 2.0  #: absolute refractory period [ms]
+    tau_membrane_ms: float = 10.0  #: membrane time constant (BindsNET ``tc_decay``) [ms]
+
+    def __post_init__(self) -> None:
+        problems: Problems = []
+        for name in ("thresh_mv", "rest_mv", "reset_mv"):
+            value = getattr(self, name)
+            if not (isinstance(value, (int, float)) and math.isfinite(value)):
+                problems.append((name, f"must be a finite number in mV, got {value!r}"))
+        _check_non_negative(problems, self, ("refrac_ms",), "ms")
+        _check_positive(problems, self, ("tau_membrane_ms",), "ms")
+        if not problems:
+            if self.thresh_mv <= self.rest_mv:
+                problems.append(("thresh_mv", f"must be > rest_mv ({self.rest_mv} mV), got {self.thresh_mv}"))
+            if self.reset_mv >= self.thresh_mv:
+                problems.append(("reset_mv", f"must be < thresh_mv ({self.thresh_mv} mV), got {self.reset_mv}"))
+        _raise_if(problems)
+
+
+@dataclasses.dataclass(frozen=True)
+class NeuronParams:
+    """LIF parameters of the three spiking populations (MF and IO are ``Input`` layers)."""
+
+    #: granule cells: short membrane constant, so they act as coincidence detectors of MF input
+    gr: LIFParams = field(default_factory=lambda: LIFParams(tau_membrane_ms=5.0, refrac_ms=2.0))
+    #: Purkinje cells
+    pk: LIFParams = field(default_factory=lambda: LIFParams(tau_membrane_ms=10.0, refrac_ms=2.0))
+    #: deep cerebellar nuclei cells
+    dcn: LIFParams = field(default_factory=lambda: LIFParams(tau_membrane_ms=10.0, refrac_ms=2.0))
+
+
+@dataclasses.dataclass(frozen=True)
+class LearningParams:
+    """The GR->PK rule (Zhang et al. 2021, Eqs. 1-3) and its weight bounds.
+
+    The default kernel time constant puts the kernel's peak, at ``tau ln(4) / 3`` before the IO
+    spike, 100 ms before it: the delay the EDLUT models use (REFERENCES.md, Sect. 1). ``nu0`` is
+    chosen so that weights do not drift at zero error: ``nu0 = 0.75 tau nu1 r_IO0`` with the IO
+    baseline ``encoding.io_baseline_rate_hz`` (checked by :class:`CerebellumParams`).
+    """
+
+    nu0: float = 4.86e-4  #: LTP per GR spike (Eq. 1) [mV]
+    nu1: float = 3.0e-3  #: LTD rate (Eq. 2) [mV per unit of kernel sum]
+    tau_kernel_ms: float = 216.0  #: time unit of the kernel K((t_k - t)/tau) (Eq. 3) [ms]
+    w_init: float = 1.2  #: mean initial GR->PK weight [mV]
+    w_init_jitter: float = 0.2  #: initial weights uniform in w_init * (1 +- jitter) [fraction]
+    w_max: float = 3.0  #: upper clamp of GR->PK weights; the lower one is 0 [mV]
+    #: largest allowed relative mismatch between nu0 and the drift-balanced nu0 (a config with
+    #: a larger one is rejected, since its weights would drift to a bound at zero error);
+    #: ``.inf`` switches the check off
+    drift_tolerance: float = 0.02
+
+    def __post_init__(self) -> None:
+        problems: Problems = []
+        _check_non_negative(problems, self, ("nu0", "nu1", "w_init_jitter"), "")
+        _check_positive(problems, self, ("tau_kernel_ms",), "ms")
+        _check_non_negative(problems, self, ("w_init",), "mV")
+        _check_positive(problems, self, ("w_max",), "mV")
+        if not (isinstance(self.drift_tolerance, (int, float)) and self.drift_tolerance >= 0):
+            problems.append(("drift_tolerance", f"must be >= 0 (or .inf), got {self.drift_tolerance!r}"))
+        if not problems:
+            if self.w_init * (1 + self.w_init_jitter) > self.w_max:
+                problems.append(("w_init", f"w_init * (1 + w_init_jitter) must be <= w_max ({self.w_max} mV), got {self.w_init * (1 + self.w_init_jitter)}"))
+            if self.w_init_jitter > 1:
+                problems.append(("w_init_jitter", f"must be <= 1 (weights stay >= 0), got {self.w_init_jitter}"))
+        _raise_if(problems)
+
+
+@dataclasses.dataclass(frozen=True)
+class EncodingParams:
+    """Mossy-fibre receptive fields, the granule partition map, and the inferior-olive code.
+
+    Mossy fibres: four equal groups (desired angle, desired velocity, measured angle, measured
+    velocity), Gaussian receptive fields with centres evenly spaced over the range, firing rate
+    ``baseline + (max - baseline) exp(-(x - c)^2 / (2 sigma^2))``, one Bernoulli draw per step
+    (EDLUT_BAXTER codes each variable with 10 MF at up to 500 Hz, REFERENCES.md Sect. 2).
+    Granule cells: a ``gr_grid[0] x gr_grid[1]`` grid of conjunctions of an angle bin and a
+    velocity bin (EDLUT-style partition mapping), so for a periodic movement they tile the phase.
+    Inferior olive: rate ``baseline + (max - baseline) clip(+-e, 0, 1)`` in the agonist (+) and
+    antagonist (-) halves, one Bernoulli draw per step (EDLUT: 1-10 Hz; Luque 2011: 0-10 Hz).
+    """
+
+    angle_range_rad: tuple[float, ...] = (-0.6, 0.6)  #: receptive-field centres span this [rad]
+    velocity_range_rad_s: tuple[float, ...] = (-2.0, 2.0)  #: receptive-field centres span this [rad/s]
+    rf_width: float = 1.0  #: Gaussian sigma in units of the spacing of MF centres [-]
+    mf_max_rate_hz: float = 400.0  #: rate at a receptive field's centre [Hz]
+    mf_baseline_rate_hz: float = 0.0  #: rate far from it [Hz]
+    gr_grid: tuple[int, ...] = (10, 10)  #: (angle bins, velocity bins); product must equal sizes.gr
+    #: weight of measured-state MF onto GR relative to desired-state MF (0: GR code the desired
+    #: state only, a pure feed-forward inverse model; the measured MF still drive the DCN) [-]
+    measured_weight: float = 0.0
+    io_baseline_rate_hz: float = 1.0  #: IO rate at zero teaching error [Hz]
+    io_max_rate_hz: float = 10.0  #: IO rate at |teaching error| >= 1 in the half of that sign [Hz]
+
+    def __post_init__(self) -> None:
+        problems: Problems = []
+        _check_range(problems, "angle_range_rad", self.angle_range_rad, "rad")
+        _check_range(problems, "velocity_range_rad_s", self.velocity_range_rad_s, "rad/s")
+        _check_positive(problems, self, ("rf_width", "mf_max_rate_hz", "io_max_rate_hz"), "")
+        _check_non_negative(problems, self, ("mf_baseline_rate_hz", "io_baseline_rate_hz", "measured_weight"), "")
+        if not (
+            isinstance(self.gr_grid, tuple)
+            and len(self.gr_grid) == 2
+            and all(isinstance(n, int) and not isinstance(n, bool) and n > 0 for n in self.gr_grid)
+        ):
+            problems.append(("gr_grid", f"must be (angle bins, velocity bins), two integers > 0, got {self.gr_grid!r}"))
+        if not problems:
+            if self.mf_baseline_rate_hz > self.mf_max_rate_hz:
+                problems.append(("mf_baseline_rate_hz", f"must be <= mf_max_rate_hz ({self.mf_max_rate_hz} Hz), got {self.mf_baseline_rate_hz}"))
+            if self.io_baseline_rate_hz >= self.io_max_rate_hz:
+                problems.append(("io_baseline_rate_hz", f"must be < io_max_rate_hz ({self.io_max_rate_hz} Hz), got {self.io_baseline_rate_hz}"))
+        _raise_if(problems)
+
+
+@dataclasses.dataclass(frozen=True)
+class DecodingParams:
+    """DCN spikes -> pressure-difference command.
+
+    ``u = gain * (r_ag - r_ant)``, with ``r`` the agonist / antagonist DCN population rate per
+    cell [Hz] passed through a first-order low-pass filter (EDLUT_BAXTER: spike-count difference
+    and a 30 ms moving average, REFERENCES.md Sect. 2).
+    """
+
+    filter_tau_ms: float = 20.0  #: low-pass time constant of the DCN rate [ms]
+    gain_pa_per_hz: float = 1000.0  #: command per Hz of agonist-minus-antagonist rate [Pa/Hz]
+
+    def __post_init__(self) -> None:
+        problems: Problems = []
+        _check_positive(problems, self, ("filter_tau_ms",), "ms")
+        _check_positive(problems, self, ("gain_pa_per_hz",), "Pa/Hz")
+        _raise_if(problems)
+
+
+@dataclasses.dataclass(frozen=True)
+class ConnectivityParams:
+    """Fixed weights (voltage jumps per presynaptic spike). GR->PK is in :class:`LearningParams`.
+
+    Signs: MF->GR, IO->PK and MF->DCN excitatory; PK->DCN inhibitory (the ``_inhibition_mv``
+    magnitude is applied with a minus sign).
+    """
+
+    mf_gr_mv: float = 2.8  #: MF -> GR, one MF per bin and variable it belongs to [mV]
+    io_pk_mv: float = 2.0  #: IO -> PK, one-to-one climbing fibre (the complex spike) [mV]
+    mf_dcn_mv: float = 0.6  #: MF -> DCN, all-to-all [mV]
+    pk_dcn_inhibition_mv: float = 15.0  #: PK -> DCN, one-to-one, applied as -value [mV]
+
+    def __post_init__(self) -> None:
+        problems: Problems = []
+        _check_positive(problems, self, ("mf_gr_mv", "mf_dcn_mv", "pk_dcn_inhibition_mv"), "mV")
+        _check_non_negative(problems, self, ("io_pk_mv",), "mV")
+        _raise_if(problems)
+
+
+@dataclasses.dataclass(frozen=True)
+class DelayParams:
+    """Afferent delays, ring buffers in the controller (DESIGN.md). Multiples of dt.
+
+    Defaults 0: the MF code the desired trajectory, which the controller generates itself, and
+    the plant model has its own lags. EDLUT uses 50 ms (MF) and 40 ms (IO); Luque 2011 100 ms (IO).
+    """
+
+    mf_delay_ms: float = 0.0  #: delay of the joint state reaching the MF encoder [ms]
+    io_delay_ms: float = 0.0  #: delay of the teaching error reaching the IO encoder [ms]
+
+    def __post_init__(self) -> None:
+        problems: Problems = []
+        _check_non_negative(problems, self, ("mf_delay_ms", "io_delay_ms"), "ms")
+        _raise_if(problems)
+
+
+@dataclasses.dataclass(frozen=True)
+class CerebellumParams:
+    """The whole cerebellum: sizes, neurons, connectivity, learning, codes, delays, engine.
+
+    ``engine`` chooses how one step is simulated: ``"network_run"`` calls BindsNET's
+    ``Network.run(inputs, time=dt)`` (the reference); ``"bindsnet"`` calls the same BindsNET
+    ``Nodes`` / ``Connection`` / rule methods in the order ``Network.run`` does, without its
+    per-step generic work. Both give identical spikes and weights (tested).
+    """
+
+    sizes: SizeParams = field(default_factory=SizeParams)
+    neurons: NeuronParams = field(default_factory=NeuronParams)
+    connectivity: ConnectivityParams = field(default_factory=ConnectivityParams)
+    learning: LearningParams = field(default_factory=LearningParams)
+    encoding: EncodingParams = field(default_factory=EncodingParams)
+    decoding: DecodingParams = field(default_factory=DecodingParams)
+    delays: DelayParams = field(default_factory=DelayParams)
+    engine: typing.Literal["network_run", "bindsnet"] = "bindsnet"
+
+    def __post_init__(self) -> None:
+        problems: Problems = []
+        if self.engine not in ("network_run", "bindsnet"):
+            problems.append(("engine", f"must be 'network_run' or 'bindsnet', got {self.engine!r}"))
+        n_a, n_v = self.encoding.gr_grid
+        if n_a * n_v != self.sizes.gr:
+            problems.append(("encoding.gr_grid", f"product must equal sizes.gr ({self.sizes.gr}), got {n_a} x {n_v} = {n_a * n_v}"))
+        if n_a > self.sizes.mf_per_variable or n_v > self.sizes.mf_per_variable:
+            problems.append(("encoding.gr_grid", f"bins must be <= mossy fibres per variable ({self.sizes.mf_per_variable}) so every bin gets one, got {self.encoding.gr_grid}"))
+        balanced = self.balanced_nu0
+        tol = self.learning.drift_tolerance
+        if balanced > 0 and abs(self.learning.nu0 / balanced - 1.0) > tol:
+            problems.append(("learning.nu0", f"must be within {tol:g} (relative) of 0.75 * tau_kernel_ms * nu1 * io_baseline_rate = {balanced:.6g} for weights not to drift at zero error, got {self.learning.nu0:g} (or raise learning.drift_tolerance)"))
+        _raise_if(problems)
+
+    @property
+    def balanced_nu0(self) -> float:
+        """LTP step for which weights hold still at zero error: ``0.75 tau nu1 r_IO0``.
+
+        With independent GR and IO spikes the mean drift of a GR->PK weight is
+        ``r_GR (nu0 - nu1 r_IO int_{-inf}^0 K(s/tau) ds) = r_GR (nu0 - 0.75 tau nu1 r_IO)``
+        (rates per ms, ``int K = tau (1 - 1/4)``), derived in REFERENCES.md Sect. 1.
+        """
+        return 0.75 * self.learning.tau_kernel_ms * self.learning.nu1 * self.encoding.io_baseline_rate_hz / 1000.0
+
+    @property
+    def balanced_io_baseline_rate_hz(self) -> float:
+        """IO rate at which the weights hold still for the configured nu0 [Hz]."""
+        denom = 0.75 * self.learning.tau_kernel_ms * self.learning.nu1
+        return math.inf if denom == 0 else 1000.0 * self.learning.nu0 / denom
