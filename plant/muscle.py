@@ -31,7 +31,7 @@ IEEE Control Systems Magazine 20(2), 15-38.
 Chou, C.-P., Hannaford, B. (1996) Measurement and modeling of McKibben pneumatic artificial
 muscles. IEEE Trans. Robotics and Automation 12(1), 90-102.
 Reynolds, D. B., Repperger, D. W., Phillips, C. A., Bandry, G. (2003) Modeling the dynamic
-characteristics of pneumatic muscle. Annals of Biomedical Engineering 31, 594-601.
+characteristics of pneumatic muscle. Annals of Biomedical Engineering 31(3), 310-317.
 Sarosi's empirical force fit of the Festo DMSP-20-300, F = (a p + b) e^(c k) + d p k + e p + f,
 coefficients as given in the project's REFERENCES.md section 3: the surface to which
 ``braid_angle_rad`` and ``end_cap_k`` were fitted (docs/model.md).
@@ -58,8 +58,8 @@ class MuscleParams:
     radius_m: float = 0.010                 #: [m] r0, inner radius at rest
     braid_angle_rad: float = 0.4241         #: [rad] alpha0 = 24.3 deg
     end_cap_k: float = 1.58                 #: [-] Tondu-Lopez end-cap correction k (> 1)
-    damping_contraction_n_s_m: float = 300.0  #: [N s/m] viscous damping while contracting
-    damping_relaxation_n_s_m: float = 150.0   #: [N s/m] viscous damping while relaxing
+    damping_contraction_n_s_m: float = 1000.0  #: [N s/m] viscous damping while contracting
+    damping_relaxation_n_s_m: float = 500.0    #: [N s/m] viscous damping while relaxing
 
     def __post_init__(self):
         problems: list[tuple[str, str]] = []

@@ -23,7 +23,7 @@ class PDParams:
     """PD gains, derivative filter and saturation."""
 
     kp: float = 1.0e6                       #: [Pa/rad] proportional gain
-    kd: float = 3.0e4                       #: [Pa s/rad] derivative gain
+    kd: float = 1.0e4                       #: [Pa s/rad] derivative gain
     derivative_filter_time_s: float = 0.01  #: [s] T_f, time constant of the derivative filter
     max_pressure_difference_pa: float = 3.0e5  #: [Pa] u_max, saturation of |u|
 
