@@ -156,7 +156,7 @@ class CerebellarController:
         s[0], s[1] = desired
         s[2], s[3] = measured
         self._error_in[0] = teaching_error
-        if not (np.isfinite(s).all() and math.isfinite(self._error_in[0])):
+        if not math.isfinite(s[0] + s[1] + s[2] + s[3] + self._error_in[0]):
             raise ValueError(f"non-finite cerebellum input: desired={desired}, measured={measured}, teaching_error={teaching_error}")
         x = self._mf_delay.push(s)
         e = self._io_delay.push(self._error_in)
@@ -188,7 +188,7 @@ class CerebellarController:
         return {
             "gr_pk_weights": self.gr_pk_weights.detach().clone(),
             "network": {k: v.detach().clone() for k, v in self.network.state_dict().items()},
-            "traces": None if rule.trace_slow is None else (rule.trace_slow.clone(), rule.trace_fast.clone()),
+            "traces": None if rule.traces is None else rule.traces.clone(),
             "decoder": torch.tensor([self.decoder.rate_agonist_hz, self.decoder.rate_antagonist_hz], dtype=torch.float64),
             "delays": {
                 "mf": (torch.from_numpy(self._mf_delay.buffer.copy()), self._mf_delay.index),
@@ -213,8 +213,7 @@ class CerebellarController:
         rule = self.parts.rule
         if state.get("traces") is not None:
             rule._ensure_state()
-            rule.trace_slow.copy_(state["traces"][0])
-            rule.trace_fast.copy_(state["traces"][1])
+            rule.traces.copy_(state["traces"])
         if "decoder" in state:
             self.decoder.rate_agonist_hz, self.decoder.rate_antagonist_hz = (float(v) for v in state["decoder"])
         if "delays" in state:

@@ -139,52 +139,65 @@ class CerebellarSTDP(LearningRule):
         self.tau_kernel = float(tau_kernel)
         self.nu0 = float(self.nu[0])
         self.nu1 = float(self.nu[1])
-        self.trace_slow: Optional[torch.Tensor] = None
-        self.trace_fast: Optional[torch.Tensor] = None
-        self._decays: Optional[tuple[float, float, float]] = None  # (dt, slow, fast)
+        #: the two traces, ``traces[0]`` (tau) and ``traces[1]`` (tau/4), shape [2, batch, n_gr]
+        self.traces: Optional[torch.Tensor] = None
+        self._decays: Optional[torch.Tensor] = None  # [2, 1, 1]: exp(-dt/tau), exp(-4 dt/tau)
+        self._dt: Optional[float] = None
+        # scalar bounds, so the clamp is one call (the same values as BindsNET's clamp_(wmin, wmax))
+        self._bounds = (
+            (float(self.wmin), float(self.wmax)) if self.wmin.dim() == 0 and self.wmax.dim() == 0 else None
+        )
+
+    @property
+    def trace_slow(self) -> Optional[torch.Tensor]:
+        """``a_i(t) = sum_k exp((t_k - t)/tau)`` over the GR spikes so far, [batch, n_gr]."""
+        return None if self.traces is None else self.traces[0]
+
+    @property
+    def trace_fast(self) -> Optional[torch.Tensor]:
+        """``b_i(t) = sum_k exp(4 (t_k - t)/tau)`` over the GR spikes so far, [batch, n_gr]."""
+        return None if self.traces is None else self.traces[1]
 
     def reset_state_variables(self) -> None:
         """Forget the GR spike history (both traces to zero)."""
-        if self.trace_slow is not None:
-            self.trace_slow.zero_()
-            self.trace_fast.zero_()
+        if self.traces is not None:
+            self.traces.zero_()
 
     def _ensure_state(self) -> None:
         dt = float(self.connection.dt)
-        if self._decays is None or self._decays[0] != dt:
-            self._decays = (
-                dt,
-                float(torch.exp(torch.tensor(-dt / self.tau_kernel, dtype=torch.float64))),
-                float(torch.exp(torch.tensor(-4.0 * dt / self.tau_kernel, dtype=torch.float64))),
-            )
-        shape = self.source.s.view(self.source.s.size(0), -1).shape
-        if self.trace_slow is None or self.trace_slow.shape != shape:
-            self.trace_slow = torch.zeros(shape, device=self.connection.w.device)
-            self.trace_fast = torch.zeros(shape, device=self.connection.w.device)
+        if self._dt != dt:
+            self._dt = dt
+            decays = torch.exp(torch.tensor([-dt / self.tau_kernel, -4.0 * dt / self.tau_kernel], dtype=torch.float64))
+            self._decays = decays.to(torch.float32).view(2, 1, 1)
+        shape = (2, *self.source.s.view(self.source.s.size(0), -1).shape)
+        if self.traces is None or self.traces.shape != shape:
+            self.traces = torch.zeros(shape, device=self.connection.w.device)
 
     def update(self, **kwargs) -> None:
         """One step of Eqs. 1-3 from this step's GR (source) and IO (teacher) spikes."""
         self._ensure_state()
-        _, decay_slow, decay_fast = self._decays
         w = self.connection.w
         batch = self.source.s.size(0)
         gr = self.source.s.view(batch, -1)
         io = self.teacher.s.view(batch, -1)
+        traces = self.traces
 
-        self.trace_slow.mul_(decay_slow)
-        self.trace_fast.mul_(decay_fast)
+        traces.mul_(self._decays)
         changed = False
         if self.nu1 and io.any():
             changed = True
-            # sum_k K((t_k - t)/tau) over GR spikes before this step, times nu1, outer IO spikes
-            history = self.trace_slow - self.trace_fast
+            # nu1 * sum_k K((t_k - t)/tau) over GR spikes before this step, outer IO spikes
+            history = traces[0] - traces[1]
             w.addmm_(history.t(), io.float(), alpha=-self.nu1)
         if gr.any():
             gr_f = gr.float()
-            self.trace_slow.add_(gr_f)
-            self.trace_fast.add_(gr_f)
+            traces.add_(gr_f)
             if self.nu0:
                 changed = True
                 w.add_(gr_f.sum(0).unsqueeze(1), alpha=self.nu0)
         if changed:
-            super().update()  # clamp to [wmin, wmax] (w is within them otherwise)
+            # LearningRule.update: no weight decay here (rejected in __init__), so only the clamp
+            if self._bounds is not None:
+                w.clamp_(*self._bounds)
+            else:
+                super().update()
