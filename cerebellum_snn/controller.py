@@ -85,6 +85,7 @@ class CerebellarController:
         generator = torch.Generator().manual_seed(int(w_seq.generate_state(1, dtype=np.uint64)[0] >> 1))
         self.parts = build_network(params, self.dt_ms, generator)
         self.network = self.parts.network
+        self.parts.rule.ensure_state()
         self.mf_encoder = MossyFibreEncoder(params.sizes, params.encoding, self.dt_ms, np.random.default_rng(mf_seq))
         self.io_encoder = OliveEncoder(params.sizes, params.encoding, self.dt_ms, np.random.default_rng(io_seq))
         self.decoder = DcnDecoder(params.sizes, params.decoding, self.dt_ms)
@@ -212,7 +213,7 @@ class CerebellarController:
         self.gr_pk_weights.copy_(w)
         rule = self.parts.rule
         if state.get("traces") is not None:
-            rule._ensure_state()
+            rule.ensure_state()
             rule.traces.copy_(state["traces"])
         if "decoder" in state:
             self.decoder.rate_agonist_hz, self.decoder.rate_antagonist_hz = (float(v) for v in state["decoder"])

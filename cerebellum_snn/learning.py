@@ -163,7 +163,10 @@ class CerebellarSTDP(LearningRule):
         if self.traces is not None:
             self.traces.zero_()
 
-    def _ensure_state(self) -> None:
+    def ensure_state(self) -> None:
+        """Allocate the traces for the source's batch size and precompute the decays for the
+        connection's ``dt`` (done on every update; call it once the network is built to have
+        the traces before the first step)."""
         dt = float(self.connection.dt)
         if self._dt != dt:
             self._dt = dt
@@ -175,7 +178,7 @@ class CerebellarSTDP(LearningRule):
 
     def update(self, **kwargs) -> None:
         """One step of Eqs. 1-3 from this step's GR (source) and IO (teacher) spikes."""
-        self._ensure_state()
+        self.ensure_state()
         w = self.connection.w
         batch = self.source.s.size(0)
         gr = self.source.s.view(batch, -1)
