@@ -89,16 +89,18 @@ def main(argv: list[str] | None = None) -> None:
 
     run = simulate(sine, 6.0)
     rmse, max_error, lag = sine_metrics(run)
-    plot(run, f"PD alone, 20 deg / 0.5 Hz sine (kp = {pd.kp:.0e} Pa/rad, kd = {pd.kd:.0e} "
-              f"Pa s/rad): RMSE {rmse:.2f} deg, lag {lag} ms", args.out / "plant_pd_sine.png")
+    plot(run, f"PD alone (kp = {pd.kp:.0e} Pa/rad, kd = {pd.kd:.0e} Pa s/rad), 20 deg / 0.5 Hz "
+              f"sine\nRMSE {rmse:.2f} deg after the first cycle, lag {lag} ms",
+         args.out / "plant_pd_sine.png")
 
     def step(t):
         return AMPLITUDE_RAD if t >= 0.5 else 0.0
 
     run = simulate(step, 3.0)
     final = float(np.degrees(run["angle"][-1000:].mean()))
-    plot(run, f"PD alone, 20 deg step: settles at {final:.1f} deg (PD droop "
-              f"{20 - final:.1f} deg)", args.out / "plant_pd_step.png")
+    plot(run, f"PD alone (kp = {pd.kp:.0e} Pa/rad, kd = {pd.kd:.0e} Pa s/rad), 20 deg step\n"
+              f"settles at {final:.1f} deg (static droop of a PD: {20 - final:.1f} deg)",
+         args.out / "plant_pd_step.png")
     print(f"saved {args.out / 'plant_pd_sine.png'} and {args.out / 'plant_pd_step.png'}")
 
     print("PD alone on the 20 deg / 0.5 Hz sine, default plant (after the first cycle):")
