@@ -7,7 +7,8 @@ Rules
 -----
 - A mapping is required where the hint is a dataclass; a key that is not a field is an error,
   with the closest field names offered ("did you mean ...").
-- ``float`` accepts ints and floats (not bools); ``int`` accepts whole numbers only; ``bool``
+- ``float`` accepts ints, floats and numeric strings such as ``1e5`` (which YAML 1.1 reads as a
+  string), not bools; ``int`` accepts whole numbers only; ``bool``
   only ``true``/``false``; ``str`` only strings; ``Literal[...]`` one of its values;
   ``tuple[X, ...]`` a list; ``X | None`` also ``null``.
 - A dataclass whose ``__post_init__`` raises an exception carrying ``.problems`` (a list of
@@ -20,6 +21,7 @@ from __future__ import annotations
 
 import dataclasses
 import difflib
+import re
 import types
 import typing
 from typing import Any, Literal, get_args, get_origin
@@ -27,6 +29,7 @@ from typing import Any, Literal, get_args, get_origin
 Problem = tuple[str, str]  #: (dotted key, message)
 
 _MISSING = object()
+_FLOAT_RE = re.compile(r"[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?")
 
 
 class SchemaProblems(Exception):
@@ -89,6 +92,8 @@ def _convert(hint: Any, value: Any, path: str, problems: list[Problem]) -> Any:
     if hint is float:
         if isinstance(value, (int, float)) and not isinstance(value, bool):
             return float(value)
+        if isinstance(value, str) and _FLOAT_RE.fullmatch(value.strip()):
+            return float(value)  # YAML 1.1 reads 1e5 (no dot) as a string
         problems.append((path, f"must be a number, got {type(value).__name__} {value!r}"))
         return _MISSING
     if hint is int:

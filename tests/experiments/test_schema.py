@@ -102,3 +102,8 @@ def test_field_hint_walks_dataclasses_and_lists():
     assert field_hint(Outer, "inner.length_m") is float
     assert field_hint(Outer, "items.0.name") is str
     assert field_hint(Outer, "inner.nope") is _MISSING
+
+
+def test_numeric_strings_count_as_floats_but_words_do_not():
+    assert build(Outer, {"gain": "2.5e5"}).gain == 2.5e5
+    assert "must be a number" in problems_of({"gain": "fast"})["gain"]

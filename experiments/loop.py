@@ -1,0 +1,120 @@
+"""The lock-step closed loop: one BindsNET step and one plant tick per millisecond.
+
+At tick k (time t = k * dt into the trial)::
+
+    q_d, qdot_d = trajectory(t)                       desired state
+    q, qdot     = arm state at the start of the tick  measured state
+    u_fb        = PD(q_d, q)                          (modes pd, pd+ff)
+    e_teach     = teaching signal (dimensionless)     (when the cerebellum runs)
+    u_ff        = cerebellum.step((q_d, qdot_d), (q, qdot), e_teach)   (modes pd+ff, ff)
+    arm.tick(u_fb + u_ff)                              valves, chambers, muscles, joint
+
+The tracking error of tick k is q_d(t) - q(t). Sensorimotor delays live in the cerebellar
+controller (ring buffers), never in the plant.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .config import Config, Phase, Teaching
+
+#: time series kept per trial, in this order (angles in degrees, pressures in kPa gauge)
+TRACE_FIELDS = (
+    "time_s",
+    "desired_deg",
+    "measured_deg",
+    "velocity_deg_s",
+    "u_fb_kpa",
+    "u_ff_kpa",
+    "p1_kpa",
+    "p2_kpa",
+    "p1_set_kpa",
+    "p2_set_kpa",
+    "teaching",
+)
+
+
+@dataclass
+class TrialResult:
+    """One trial's time series (``TRACE_FIELDS`` -> float32 arrays) and spike raster."""
+
+    series: dict[str, np.ndarray]
+    raster: dict[str, np.ndarray]  #: population -> bool [steps, neurons] for the raster window
+
+    @property
+    def error_deg(self) -> np.ndarray:
+        return self.series["desired_deg"].astype(np.float64) - self.series["measured_deg"]
+
+
+def teaching_signal(teaching: Teaching, e_angle: float, e_velocity: float, u_fb: float) -> float:
+    """The dimensionless teaching error (see :class:`experiments.config.Teaching`)."""
+    if teaching.signal == "error":
+        return (e_angle + teaching.velocity_gain_s * e_velocity) / math.radians(teaching.error_scale_deg)
+    return u_fb / teaching.pd_output_scale_pa
+
+
+def run_trial(cfg: Config, phase: Phase, arm, pd, cerebellum) -> TrialResult:
+    """Run one trial of ``phase``; the plant, PD and cerebellum are reset first (not the weights)."""
+    steps = cfg.steps_per_trial
+    dt_s = cfg.dt_s
+    traj = cfg.trajectory
+    teach = cfg.teaching
+    use_pd = phase.controller in ("pd", "pd+ff")
+    use_ff = phase.controller in ("pd+ff", "ff")
+    need_pd_value = use_pd or (use_ff and teach.signal == "pd_output")
+
+    q0, _ = traj.desired(0.0)
+    arm.reset(angle_rad=q0)
+    pd.reset()
+    if use_ff:
+        cerebellum.reset()
+        cerebellum.learning = phase.learning
+
+    out = np.zeros((len(TRACE_FIELDS), steps), dtype=np.float64)
+    raster_steps = min(steps, round(cfg.recording.raster_window_s / dt_s)) if use_ff else 0
+    raster = {}
+    if raster_steps:
+        raster = {name: np.zeros((raster_steps, len(s)), dtype=bool) for name, s in cerebellum.last_spikes.items()}
+
+    desired = traj.desired
+    deg = 180.0 / math.pi
+    pd_command = pd.command
+    ff_step = cerebellum.step if use_ff else None
+    tick = arm.tick
+    u_ff = 0.0
+    e_teach = 0.0
+    for k in range(steps):
+        t = k * dt_s
+        qd, qd_dot = desired(t)
+        q = arm.angle_rad
+        qdot = arm.velocity_rad_s
+        u_fb = pd_command(qd, q) if need_pd_value else 0.0
+        if use_ff:
+            e_teach = teaching_signal(teach, qd - q, qd_dot - qdot, u_fb)
+            u_ff = ff_step((qd, qd_dot), (q, qdot), e_teach)
+            if k < raster_steps:
+                for name, spikes in cerebellum.last_spikes.items():
+                    raster[name][k] = spikes
+        u_fb_applied = u_fb if use_pd else 0.0
+        p1, p2 = arm.pressures_gauge_pa
+        col = out[:, k]
+        col[0] = t
+        col[1] = qd * deg
+        col[2] = q * deg
+        col[3] = qdot * deg
+        col[4] = u_fb_applied * 1e-3
+        col[5] = u_ff * 1e-3
+        col[6] = p1 * 1e-3
+        col[7] = p2 * 1e-3
+        col[10] = e_teach
+        tick(u_fb_applied + u_ff)
+        # set points are those the tick just used: store them with this tick's command
+        s1, s2 = arm.setpoints_gauge_pa
+        col[8] = s1 * 1e-3
+        col[9] = s2 * 1e-3
+    series = {name: out[i].astype(np.float32) for i, name in enumerate(TRACE_FIELDS)}
+    return TrialResult(series=series, raster=raster)

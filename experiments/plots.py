@@ -1,0 +1,191 @@
+"""Figures of a run (Agg backend, PNG files in ``<run>/figures/``).
+
+- ``tracking.png``: in the manner of the paper's Fig. 4, (a) PD+SNN against PD alone and the
+  desired angle, (b) the SNN feed-forward alone against the desired angle.
+- ``learning_curve.png``: RMSE per trial of every learning phase, with the PD baseline.
+- ``raster.png``: spikes of every population over the first ``recording.raster_window_s``.
+- ``weights.png``: the GR->PK weight matrix before and after learning.
+- ``pressures_commands.png``: both muscle pressures (and set points) and the PD and SNN
+  command components over a PD+SNN trial.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from .config import Config  # noqa: E402
+
+
+def _last_trace(cfg: Config, traces: dict, controller: str) -> tuple[str, dict] | None:
+    """The series of the last trial of the last learning-off phase using ``controller``."""
+    found = None
+    for ph in cfg.phases:
+        if ph.controller == controller and not ph.learning:
+            key = f"{ph.name}/{ph.trials - 1}/"
+            if key + "time_s" in traces:
+                found = (ph.name, {k[len(key):]: v for k, v in traces.items() if k.startswith(key)})
+    return found
+
+
+def _save(fig, path: Path) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110, bbox_inches="tight")
+    plt.close(fig)
+
+
+def tracking(cfg: Config, traces: dict, path: Path) -> None:
+    pd = _last_trace(cfg, traces, "pd")
+    both = _last_trace(cfg, traces, "pd+ff")
+    ff = _last_trace(cfg, traces, "ff")
+    fig, axes = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+    ref = next((t for t in (both, pd, ff) if t is not None), None)
+    for ax in axes:
+        if ref is not None:
+            ax.plot(ref[1]["time_s"], ref[1]["desired_deg"], "k--", lw=1.2, label="desired")
+        ax.set_ylabel("angle [deg]")
+        ax.grid(alpha=0.3)
+    if pd is not None:
+        axes[0].plot(pd[1]["time_s"], pd[1]["measured_deg"], color="tab:blue", label=f"PD alone ({pd[0]})")
+    if both is not None:
+        axes[0].plot(both[1]["time_s"], both[1]["measured_deg"], color="tab:red", label=f"PD + SNN ({both[0]})")
+    if ff is not None:
+        axes[1].plot(ff[1]["time_s"], ff[1]["measured_deg"], color="tab:green", label=f"SNN alone ({ff[0]})")
+    axes[0].set_title("(a) PD feedback + SNN feed-forward against PD alone")
+    axes[1].set_title("(b) SNN feed-forward alone")
+    axes[1].set_xlabel("time in trial [s]")
+    for ax in axes:
+        ax.legend(loc="upper right", fontsize=8)
+    _save(fig, path)
+
+
+def learning_curve(cfg: Config, metrics: dict, path: Path) -> None:
+    fig, ax = plt.subplots(figsize=(7, 4))
+    x0 = 0
+    for ph in cfg.phases:
+        got = metrics["phases"].get(ph.name)
+        if not got or not ph.learning:
+            continue
+        y = got["rmse_deg"]
+        ax.plot(np.arange(x0, x0 + len(y)) + 1, y, "o-", ms=3, label=f"{ph.name} ({ph.controller})")
+        x0 += len(y)
+    pd = metrics["summary"].get("pd_rmse_deg")
+    if pd is not None:
+        ax.axhline(pd, color="tab:blue", ls="--", label="PD alone")
+    ax.set_xlabel("training trial")
+    ax.set_ylabel("RMSE [deg]")
+    ax.set_ylim(bottom=0)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    ax.set_title("Learning curve")
+    _save(fig, path)
+
+
+def raster(cfg: Config, traces: dict, path: Path) -> bool:
+    """Spike raster of the first phase trial that recorded one (learning-off PD+SNN preferred)."""
+    keys = [k for k in traces if "/raster/" in k]
+    if not keys:
+        return False
+    prefixes = sorted({k.split("/raster/")[0] for k in keys})
+    prefer = [f"{ph.name}/{ph.trials - 1}" for ph in cfg.phases if ph.controller == "pd+ff" and not ph.learning]
+    prefix = next((p for p in prefer if p in prefixes), prefixes[-1])
+    pops = [k.split("/raster/")[1] for k in keys if k.startswith(prefix + "/raster/")]
+    order = [p for p in ("mf", "gr", "pk", "io", "dcn") if p in pops] + sorted(set(pops) - {"mf", "gr", "pk", "io", "dcn"})
+    fig, axes = plt.subplots(len(order), 1, figsize=(8, 1.6 * len(order) + 0.5), sharex=True)
+    axes = np.atleast_1d(axes)
+    dt_s = cfg.dt_s
+    for ax, pop in zip(axes, order):
+        s = traces[f"{prefix}/raster/{pop}"]
+        t_idx, n_idx = np.nonzero(s)
+        ax.scatter(t_idx * dt_s, n_idx, s=1.5, marker="|", color="k", linewidths=0.6)
+        rate = s.mean() / dt_s if s.size else 0.0
+        ax.set_ylabel(f"{pop.upper()}\n({s.shape[1]})", fontsize=8)
+        ax.set_ylim(-0.5, s.shape[1] - 0.5)
+        ax.text(1.0, 1.0, f"{rate:.1f} Hz mean", transform=ax.transAxes, ha="right", va="bottom", fontsize=7)
+    axes[0].set_title(f"Spike raster, {prefix.replace('/', ' trial ')}")
+    axes[-1].set_xlabel("time in trial [s]")
+    _save(fig, path)
+    return True
+
+
+def _gr_pk(sd: dict):
+    """The GR->PK weight matrix in a controller state dict."""
+    w = sd.get("gr_pk_weights")
+    return None if w is None else np.asarray(w.detach().cpu() if hasattr(w, "detach") else w)
+
+
+def weights(weights_by_phase: dict, path: Path) -> bool:
+    if "initial" not in weights_by_phase or len(weights_by_phase) < 2:
+        return False
+    before = _gr_pk(weights_by_phase["initial"])
+    after_name = list(weights_by_phase)[-1]
+    after = _gr_pk(weights_by_phase[after_name])
+    if before is None or after is None:
+        return False
+    vmax = max(before.max(), after.max())
+    fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))
+    for ax, w, title in ((axes[0], before, "before learning"), (axes[1], after, f"after ({after_name})")):
+        im = ax.imshow(w.T, aspect="auto", origin="lower", vmin=0, vmax=vmax, cmap="viridis")
+        ax.set_title(f"GR->PK {title}")
+        ax.set_xlabel("granule cell")
+        ax.set_ylabel("Purkinje cell (agonist | antagonist)")
+        ax.axhline(w.shape[1] / 2 - 0.5, color="w", lw=0.8)
+        fig.colorbar(im, ax=ax)
+    d = after - before
+    lim = float(np.abs(d).max()) or 1.0
+    im = axes[2].imshow(d.T, aspect="auto", origin="lower", cmap="RdBu_r", vmin=-lim, vmax=lim)
+    axes[2].set_title("change")
+    axes[2].set_xlabel("granule cell")
+    axes[2].axhline(d.shape[1] / 2 - 0.5, color="k", lw=0.8)
+    fig.colorbar(im, ax=axes[2])
+    _save(fig, path)
+    return True
+
+
+def pressures_commands(cfg: Config, traces: dict, path: Path) -> bool:
+    found = _last_trace(cfg, traces, "pd+ff") or _last_trace(cfg, traces, "pd")
+    if found is None:
+        return False
+    name, s = found
+    fig, axes = plt.subplots(2, 1, figsize=(8, 5.5), sharex=True)
+    t = s["time_s"]
+    axes[0].plot(t, s["p1_kpa"], color="tab:red", label="p1 (agonist)")
+    axes[0].plot(t, s["p1_set_kpa"], color="tab:red", ls=":", lw=1, label="p1 set point")
+    axes[0].plot(t, s["p2_kpa"], color="tab:blue", label="p2 (antagonist)")
+    axes[0].plot(t, s["p2_set_kpa"], color="tab:blue", ls=":", lw=1, label="p2 set point")
+    axes[0].set_ylabel("gauge pressure [kPa]")
+    axes[1].plot(t, s["u_fb_kpa"], color="tab:blue", label="u_fb (PD)")
+    axes[1].plot(t, s["u_ff_kpa"], color="tab:green", label="u_ff (SNN)")
+    axes[1].plot(t, s["u_fb_kpa"] + s["u_ff_kpa"], color="k", lw=0.8, label="u = u_fb + u_ff")
+    axes[1].set_ylabel("pressure difference [kPa]")
+    axes[1].set_xlabel("time in trial [s]")
+    axes[0].set_title(f"Muscle pressures and command components ({name})")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7, loc="upper right", ncol=2)
+    _save(fig, path)
+    return True
+
+
+def make_all(cfg: Config, run_dir: Path, metrics: dict, traces: dict, weights_by_phase: dict) -> list[Path]:
+    """Write every figure the run's data allows; return their paths."""
+    fig_dir = Path(run_dir) / "figures"
+    made = []
+    tracking(cfg, traces, fig_dir / "tracking.png")
+    made.append(fig_dir / "tracking.png")
+    if any(ph.learning for ph in cfg.phases):
+        learning_curve(cfg, metrics, fig_dir / "learning_curve.png")
+        made.append(fig_dir / "learning_curve.png")
+    for fn, name, args in (
+        (raster, "raster.png", (cfg, traces)),
+        (weights, "weights.png", (weights_by_phase,)),
+        (pressures_commands, "pressures_commands.png", (cfg, traces)),
+    ):
+        if fn(*args, fig_dir / name):
+            made.append(fig_dir / name)
+    return made

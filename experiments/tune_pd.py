@@ -1,0 +1,122 @@
+"""Grid search of the PD gains on a config's task, so the SNN is compared with a well-tuned PD.
+
+    python -m experiments.tune_pd CONFIG [--kp 1e5,2e5,...] [--kd 0,1e3,...] [--set k=v ...]
+                                  [--csv PATH] [--figure PATH]
+
+Runs one PD-alone trial of the config's trajectory and plant for every (kp, kd) on the grid
+(no network, no torch), prints the RMSE table and the best pair, and optionally writes the grid
+as CSV and a heat map. A trial whose plant diverges or whose arm hits an end stop is kept in the
+table with its RMSE (hitting a stop shows up as a large error).
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import dataclasses
+import sys
+from pathlib import Path
+
+import numpy as np
+
+
+def _floats(text: str) -> list[float]:
+    try:
+        vals = [float(v) for v in text.split(",") if v.strip()]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected comma-separated numbers, got {text!r}") from None
+    if not vals:
+        raise argparse.ArgumentTypeError("expected at least one number")
+    return vals
+
+
+def grid_rmse(cfg, kps: list[float], kds: list[float]) -> np.ndarray:
+    """RMSE [deg] of one PD-alone trial for each (kp, kd); NaN where the plant diverged."""
+    from plant import PamArm, PDController, PlantDivergedError
+
+    from .config import Phase
+    from .loop import run_trial
+    from .metrics import trial_metrics
+
+    arm = PamArm(cfg.plant, dt_s=cfg.dt_s)
+    phase = Phase("pd_grid", "pd", False, 1)
+    out = np.full((len(kps), len(kds)), np.nan)
+    for i, kp in enumerate(kps):
+        for j, kd in enumerate(kds):
+            pd = PDController(dataclasses.replace(cfg.pd, kp=kp, kd=kd), dt_s=cfg.dt_s)
+            try:
+                r = run_trial(cfg, phase, arm, pd, None)
+            except PlantDivergedError:
+                continue
+            out[i, j] = trial_metrics(r.series["desired_deg"], r.series["measured_deg"])["rmse_deg"]
+    return out
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m experiments.tune_pd", description=__doc__.split("\n\n")[0])
+    p.add_argument("config")
+    p.add_argument("--kp", type=_floats, default=None, help="comma-separated kp values [Pa/rad]")
+    p.add_argument("--kd", type=_floats, default=None, help="comma-separated kd values [Pa s/rad]")
+    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
+    p.add_argument("--csv", type=Path, default=None, help="write the grid here")
+    p.add_argument("--figure", type=Path, default=None, help="write a heat map here")
+    args = p.parse_args(argv)
+
+    from .config import ConfigError, load_config
+
+    try:
+        cfg = load_config(args.config, args.overrides)
+    except ConfigError as err:
+        for line in err.lines():
+            print(f"error: {line}", file=sys.stderr)
+        return 2
+    kps = args.kp or [cfg.pd.kp * f for f in (0.25, 0.5, 1.0, 2.0, 4.0)]
+    kds = args.kd or [cfg.pd.kd * f for f in (0.0, 0.5, 1.0, 2.0, 4.0)]
+    rmse = grid_rmse(cfg, kps, kds)
+
+    print(f"PD-alone RMSE [deg] on {args.config} (rows kp [Pa/rad], columns kd [Pa s/rad])")
+    print("kp \\ kd".rjust(12) + "".join(f"{kd:>11.4g}" for kd in kds))
+    for kp, row in zip(kps, rmse):
+        print(f"{kp:>12.4g}" + "".join(f"{v:>11.3f}" for v in row))
+    if np.all(np.isnan(rmse)):
+        print("every grid point diverged", file=sys.stderr)
+        return 1
+    i, j = np.unravel_index(np.nanargmin(rmse), rmse.shape)
+    print(f"best: kp = {kps[i]:.6g} Pa/rad, kd = {kds[j]:.6g} Pa s/rad, RMSE = {rmse[i, j]:.3f} deg")
+    if i in (0, len(kps) - 1) or j in (0, len(kds) - 1):
+        print("note: the best point lies on the grid's edge; widen the grid", file=sys.stderr)
+
+    if args.csv:
+        args.csv.parent.mkdir(parents=True, exist_ok=True)
+        with open(args.csv, "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(["kp_pa_per_rad", "kd_pa_s_per_rad", "rmse_deg"])
+            for a, kp in enumerate(kps):
+                for b, kd in enumerate(kds):
+                    w.writerow([kp, kd, "" if np.isnan(rmse[a, b]) else f"{rmse[a, b]:.6f}"])
+    if args.figure:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        fig, ax = plt.subplots(figsize=(6, 4.5))
+        im = ax.imshow(rmse, origin="lower", cmap="viridis_r", aspect="auto")
+        ax.set_xticks(range(len(kds)), [f"{v:.3g}" for v in kds], rotation=45)
+        ax.set_yticks(range(len(kps)), [f"{v:.3g}" for v in kps])
+        ax.set_xlabel("kd [Pa s/rad]")
+        ax.set_ylabel("kp [Pa/rad]")
+        for a in range(len(kps)):
+            for b in range(len(kds)):
+                if not np.isnan(rmse[a, b]):
+                    ax.text(b, a, f"{rmse[a, b]:.2f}", ha="center", va="center", fontsize=7, color="w")
+        ax.plot(j, i, "rs", mfc="none", ms=14)
+        ax.set_title("PD-alone RMSE [deg]")
+        fig.colorbar(im, ax=ax)
+        args.figure.parent.mkdir(parents=True, exist_ok=True)
+        fig.savefig(args.figure, dpi=110, bbox_inches="tight")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,151 @@
+"""Experiment configs: shipped files load, overrides apply, bad input is reported precisely."""
+
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from experiments.config import (
+    Config,
+    ConfigError,
+    Trajectory,
+    config_from_dict,
+    dump_config,
+    load_config,
+    read_yaml,
+)
+
+REPO = Path(__file__).resolve().parents[2]
+SHIPPED = sorted((REPO / "configs").glob("*.yaml"))
+
+
+def test_there_are_shipped_configs():
+    names = {p.name for p in SHIPPED}
+    assert {"ff_pd.yaml", "pd.yaml"} <= names
+
+
+@pytest.mark.parametrize("path", SHIPPED, ids=lambda p: p.name)
+def test_shipped_config_loads_and_round_trips(path):
+    cfg = load_config(path)
+    again = config_from_dict(read_yaml_text(dump_config(cfg)), "resolved")
+    assert again == cfg
+
+
+def read_yaml_text(text):
+    import yaml
+
+    return yaml.safe_load(text)
+
+
+def test_resolved_config_has_every_default(tmp_path):
+    p = tmp_path / "c.yaml"
+    p.write_text("name: x\n")
+    text = dump_config(load_config(p))
+    for key in ("supply_pressure_gauge_pa", "tau_kernel_ms", "nu0", "kp", "duration_s", "engine"):
+        assert key in text
+
+
+def test_overrides_apply_to_nested_keys_and_list_items(tmp_path):
+    p = tmp_path / "c.yaml"
+    p.write_text("name: x\n")
+    cfg = load_config(p, ["pd.kp=2.5e5", "phases.1.trials=4", "cerebellum.sizes.gr=100",
+                          "trajectory.frequency_hz=1"])
+    assert cfg.pd.kp == 2.5e5
+    assert cfg.phases[1].trials == 4
+    assert cfg.trajectory.frequency_hz == 1.0
+
+
+def test_trajectory_is_a_sine_with_its_derivative():
+    tr = Trajectory(amplitude_deg=10.0, frequency_hz=0.5, offset_deg=5.0, duration_s=2.0)
+    q, v = tr.desired(0.5)
+    assert q == pytest.approx(math.radians(15.0))
+    assert v == pytest.approx(0.0, abs=1e-12)
+    q, v = tr.desired(0.0)
+    assert q == pytest.approx(math.radians(5.0))
+    assert v == pytest.approx(math.radians(10.0) * math.pi)
+
+
+def test_dt_conversion_is_in_one_place():
+    cfg = Config(dt_ms=0.5)
+    assert cfg.dt_s == 0.5e-3
+    assert cfg.steps_per_trial == round(cfg.trajectory.duration_s / cfg.dt_s)
+
+
+def _problems(tmp_path, text, overrides=()):
+    p = tmp_path / "bad.yaml"
+    p.write_text(text)
+    with pytest.raises(ConfigError) as err:
+        load_config(p, overrides)
+    return err.value.lines()
+
+
+def test_many_problems_at_once_each_with_file_and_key(tmp_path):
+    lines = _problems(tmp_path, """
+name: x
+sede: 3
+trajectory: {frequency_hz: -1, duration_s: 0}
+plant: {arm: {rod_length_m: -0.3}}
+pd: {kp: fast}
+phases:
+  - {name: a, controller: pid}
+""")
+    text = "\n".join(lines)
+    assert "bad.yaml: sede: unknown key; did you mean 'seed'" in text
+    assert "trajectory.frequency_hz: must be > 0 Hz" in text
+    assert "trajectory.duration_s: must be > 0 s" in text
+    assert "plant.arm.rod_length_m" in text
+    assert "pd.kp: must be a number" in text
+    assert "phases.0.controller: must be one of 'pd', 'pd+ff', 'ff'" in text
+    assert len(lines) >= 6
+
+
+def test_yaml_syntax_error_names_the_line(tmp_path):
+    lines = _problems(tmp_path, "name: x\ntrajectory: {amplitude_deg: 3\nseed: 1\n")
+    assert len(lines) == 1 and "YAML syntax error at line" in lines[0]
+
+
+@pytest.mark.parametrize("text", ["", "# only a comment\n"])
+def test_empty_file(tmp_path, text):
+    assert "is empty" in _problems(tmp_path, text)[0]
+
+
+def test_missing_file(tmp_path):
+    with pytest.raises(ConfigError) as err:
+        read_yaml(tmp_path / "nope.yaml")
+    assert "file not found" in str(err.value)
+
+
+@pytest.mark.parametrize("override, expect", [
+    ("pd.kp", "expected dotted.key=value"),
+    ("pd.kpp=1", "no such key"),
+    ("phases.9.trials=1", "out of range"),
+    ("pd.kp=[1", "not valid YAML"),
+])
+def test_bad_overrides(tmp_path, override, expect):
+    lines = _problems(tmp_path, "name: x\n", [override])
+    assert expect in "\n".join(lines)
+
+
+def test_duplicate_phase_names_and_learning_without_cerebellum(tmp_path):
+    text = "\n".join(_problems(tmp_path, """
+phases:
+  - {name: a, controller: pd, learning: true}
+  - {name: a, controller: ff}
+"""))
+    assert "phases.0.learning: must be false with controller 'pd'" in text
+
+
+def test_config_validation_does_not_import_torch():
+    code = ("import sys, experiments.config as c; c.Config(); "
+            "sys.exit(1 if 'torch' in sys.modules or 'bindsnet' in sys.modules else 0)")
+    assert subprocess.run([sys.executable, "-c", code]).returncode == 0
+
+
+def test_help_is_fast_and_imports_no_torch():
+    code = ("import sys, runpy\nsys.argv=['run','--help']\n"
+            "try:\n    runpy.run_module('experiments.run', run_name='__main__')\n"
+            "except SystemExit:\n    pass\n"
+            "sys.exit(1 if 'torch' in sys.modules else 0)")
+    assert subprocess.run([sys.executable, "-c", code], capture_output=True).returncode == 0
