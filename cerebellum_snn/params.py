@@ -25,6 +25,9 @@ __all__ = [
     "ParameterError",
     "SizeParams",
     "LIFParams",
+    "GranuleParams",
+    "PurkinjeParams",
+    "NucleiParams",
     "NeuronParams",
     "LearningParams",
     "EncodingParams",
@@ -150,15 +153,33 @@ class LIFParams:
 
 
 @dataclasses.dataclass(frozen=True)
-class NeuronParams:
-    """LIF parameters of the three spiking populations (MF and IO are ``Input`` layers)."""
+class GranuleParams(LIFParams):
+    """Granule cells: a short membrane constant makes them detectors of coincident MF input."""
 
-    #: granule cells: short membrane constant, so they act as coincidence detectors of MF input
-    gr: LIFParams = field(default_factory=lambda: LIFParams(tau_membrane_ms=5.0, refrac_ms=2.0))
-    #: Purkinje cells
-    pk: LIFParams = field(default_factory=lambda: LIFParams(tau_membrane_ms=10.0, refrac_ms=2.0))
-    #: deep cerebellar nuclei cells
-    dcn: LIFParams = field(default_factory=lambda: LIFParams(tau_membrane_ms=10.0, refrac_ms=2.0))
+    tau_membrane_ms: float = 5.0  #: membrane time constant [ms]
+
+
+@dataclasses.dataclass(frozen=True)
+class PurkinjeParams(LIFParams):
+    """Purkinje cells (LIF defaults above)."""
+
+
+@dataclasses.dataclass(frozen=True)
+class NucleiParams(LIFParams):
+    """Deep cerebellar nuclei cells (LIF defaults above)."""
+
+
+@dataclasses.dataclass(frozen=True)
+class NeuronParams:
+    """LIF parameters of the three spiking populations (MF and IO are ``Input`` layers).
+
+    One class per population, so a partial override in a config (``neurons.gr.refrac_ms``)
+    keeps that population's own defaults for the other fields.
+    """
+
+    gr: GranuleParams = field(default_factory=GranuleParams)  #: granule cells
+    pk: PurkinjeParams = field(default_factory=PurkinjeParams)  #: Purkinje cells
+    dcn: NucleiParams = field(default_factory=NucleiParams)  #: deep cerebellar nuclei cells
 
 
 @dataclasses.dataclass(frozen=True)
@@ -212,8 +233,8 @@ class EncodingParams:
     antagonist (-) halves, one Bernoulli draw per step (EDLUT: 1-10 Hz; Luque 2011: 0-10 Hz).
     """
 
-    angle_range_rad: tuple[float, ...] = (-0.6, 0.6)  #: receptive-field centres span this [rad]
-    velocity_range_rad_s: tuple[float, ...] = (-2.0, 2.0)  #: receptive-field centres span this [rad/s]
+    angle_range_rad: tuple[float, ...] = (-0.5, 0.5)  #: receptive-field centres span this [rad]
+    velocity_range_rad_s: tuple[float, ...] = (-1.5, 1.5)  #: receptive-field centres span this [rad/s]
     rf_width: float = 1.0  #: Gaussian sigma in units of the spacing of MF centres [-]
     mf_max_rate_hz: float = 400.0  #: rate at a receptive field's centre [Hz]
     mf_baseline_rate_hz: float = 0.0  #: rate far from it [Hz]
