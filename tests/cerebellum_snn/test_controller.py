@@ -154,3 +154,37 @@ def test_learning_moves_the_command_the_way_the_teacher_asks(error):
     gain = ctrl.params.decoding.gain_pa_per_hz
     # at least 2 Hz of agonist-minus-antagonist DCN rate per cell in the asked direction
     assert error * (after - before) > 2.0 * gain, (before, after)
+
+
+@pytest.mark.parametrize("dt_ms", [1.0, 0.5])
+def test_network_and_controller_agree_on_the_step(dt_ms):
+    ctrl = CerebellarController(CerebellumParams(), dt_ms=dt_ms, seed=0)
+    assert ctrl.network.dt == dt_ms
+    for conn in ctrl.network.connections.values():
+        assert conn.dt == dt_ms
+    for layer in ctrl.network.layers.values():
+        assert float(layer.dt) == dt_ms
+    # the IO encoder's per-step probability is its rate in Hz times dt in s
+    assert ctrl.io_encoder.probabilities(0.0)[0] == pytest.approx(1.0 * dt_ms / 1000.0)
+
+
+@pytest.mark.slow
+def test_learns_a_phase_specific_command_on_a_sine():
+    """Teaching error cos(2 pi f t) on a 0.5 Hz sine: after 20 s of learning the (100 ms
+    smoothed) command follows the error's sign over the cycle (correlation > 0.3)."""
+    period = 2000
+
+    def error(n):
+        return np.cos(2 * np.pi * n / period)
+
+    ctrl = CerebellarController(CerebellumParams(), seed=0)
+    for _ in range(10):
+        ctrl.reset()
+        for n in range(period):
+            ctrl.step(sine(n), sine(n), error(n))
+    ctrl.learning = False
+    ctrl.reset()
+    u = np.array([ctrl.step(sine(n), sine(n), 0.0) for n in range(2 * period)])[period:]
+    smooth = np.convolve(u, np.ones(100) / 100, mode="same")
+    e = np.array([error(n) for n in range(period, 2 * period)])
+    assert np.corrcoef(smooth, e)[0, 1] > 0.3
