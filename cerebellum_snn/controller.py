@@ -67,6 +67,11 @@ class CerebellarController:
     seed : int
         Seeds the MF and IO spike draws and the initial GR->PK weights.
 
+    Notes
+    -----
+    Construction sets torch's intra-op thread count to ``params.torch_threads`` (default 1,
+    process-wide) unless that is 0: the network's tensors are far too small to gain from threads.
+
     Attributes
     ----------
     network : bindsnet.network.Network
@@ -79,6 +84,8 @@ class CerebellarController:
         if not (isinstance(dt_ms, (int, float)) and math.isfinite(dt_ms) and dt_ms > 0):
             raise ValueError(f"dt_ms must be > 0 ms, got {dt_ms!r}")
         self.params = params
+        if params.torch_threads and torch.get_num_threads() != params.torch_threads:
+            torch.set_num_threads(params.torch_threads)
         self.dt_ms = float(dt_ms)
         self.seed = seed
         mf_seq, io_seq, w_seq = np.random.SeedSequence(seed).spawn(3)

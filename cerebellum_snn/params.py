@@ -339,11 +339,16 @@ class CerebellumParams:
     decoding: DecodingParams = field(default_factory=DecodingParams)
     delays: DelayParams = field(default_factory=DelayParams)
     engine: typing.Literal["network_run", "bindsnet"] = "bindsnet"
+    #: torch intra-op threads set by the controller (process-wide, ``torch.set_num_threads``);
+    #: every tensor here is tiny, so extra threads only add contention; 0 leaves torch's setting
+    torch_threads: int = 1
 
     def __post_init__(self) -> None:
         problems: Problems = []
         if self.engine not in ("network_run", "bindsnet"):
             problems.append(("engine", f"must be 'network_run' or 'bindsnet', got {self.engine!r}"))
+        if not (isinstance(self.torch_threads, int) and not isinstance(self.torch_threads, bool) and self.torch_threads >= 0):
+            problems.append(("torch_threads", f"must be an integer >= 0 (0: leave torch's setting), got {self.torch_threads!r}"))
         n_a, n_v = self.encoding.gr_grid
         if n_a * n_v != self.sizes.gr:
             problems.append(("encoding.gr_grid", f"product must equal sizes.gr ({self.sizes.gr}), got {n_a} x {n_v} = {n_a * n_v}"))
