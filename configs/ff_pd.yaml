@@ -4,7 +4,7 @@ name: ff_pd
 seed: 0
 dt_ms: 1.0
 trajectory: {kind: sine, amplitude_deg: 20.0, frequency_hz: 0.5, offset_deg: 0.0, duration_s: 4.0}
-pd: {kp: 1.0e+6, kd: 1.0e+4}
+pd: {kp: 2.5e+6, kd: 2.0e+4}
 phases:
   - {name: pd_baseline, controller: pd,    learning: false, trials: 1}
   - {name: train,       controller: pd+ff, learning: true,  trials: 30}

@@ -39,9 +39,13 @@ def _raise_if(problems: list[tuple[str, str]]) -> None:
 
 @dataclass(frozen=True)
 class Trajectory:
-    """Desired joint angle over one trial: ``offset + amplitude * sin(2 pi f t)``."""
+    """Desired joint angle over one trial.
 
-    kind: Literal["sine"] = "sine"
+    ``sine``: ``offset + amplitude * sin(2 pi f t)``; ``step``: ``offset + amplitude`` from t = 0
+    on (the arm starts at rest at ``offset``; ``frequency_hz`` is not used).
+    """
+
+    kind: Literal["sine", "step"] = "sine"
     amplitude_deg: float = 20.0  #: [deg]
     frequency_hz: float = 0.5  #: [Hz]
     offset_deg: float = 0.0  #: [deg]
@@ -61,6 +65,8 @@ class Trajectory:
 
     def desired(self, t_s: float) -> tuple[float, float]:
         """Desired angle [rad] and angular velocity [rad/s] at time ``t_s`` [s] into the trial."""
+        if self.kind == "step":
+            return math.radians(self.offset_deg + self.amplitude_deg), 0.0
         w = 2.0 * math.pi * self.frequency_hz
         a = math.radians(self.amplitude_deg)
         return math.radians(self.offset_deg) + a * math.sin(w * t_s), a * w * math.cos(w * t_s)

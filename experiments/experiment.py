@@ -41,8 +41,13 @@ def run_experiment(cfg: Config, run_dir: Path, config_path: str, progress: bool 
     cerebellum = None
     weights = {}
     if uses_cerebellum(cfg):
+        import torch
+
         from cerebellum_snn.controller import CerebellarController
 
+        # the network's tensors are tiny: one thread is fastest, and it keeps parallel runs
+        # (sweeps, other users of the machine) from oversubscribing the cores
+        torch.set_num_threads(1)
         cerebellum = CerebellarController(cfg.cerebellum, dt_ms=cfg.dt_ms, seed=cfg.seed)
         weights["initial"] = cerebellum.state_dict()
 

@@ -67,8 +67,7 @@ def run_trial(cfg: Config, phase: Phase, arm, pd, cerebellum) -> TrialResult:
     use_ff = phase.controller in ("pd+ff", "ff")
     need_pd_value = use_pd or (use_ff and teach.signal == "pd_output")
 
-    q0, _ = traj.desired(0.0)
-    arm.reset(angle_rad=q0)
+    arm.reset(angle_rad=math.radians(traj.offset_deg))
     pd.reset()
     if use_ff:
         cerebellum.reset()

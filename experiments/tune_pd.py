@@ -5,8 +5,15 @@
 
 Runs one PD-alone trial of the config's trajectory and plant for every (kp, kd) on the grid
 (no network, no torch), prints the RMSE table and the best pair, and optionally writes the grid
-as CSV and a heat map. A trial whose plant diverges or whose arm hits an end stop is kept in the
-table with its RMSE (hitting a stop shows up as a large error).
+as CSV and a heat map.
+
+"Well tuned" means: the lowest RMSE on the task among the gains that are *stable* in the
+engineer's sense, i.e. whose response to a held step of the trajectory's amplitude settles: the
+peak-to-peak angle over the last second of a 3 s step is below ``--settle-deg`` (default 0.2
+deg). Above a certain gain the valves' bang-bang loop and the pressure lag sustain a limit cycle
+(docs/model.md); such gains can still score a low sine RMSE while chattering the valves at
+their switching rate, which no one would run on a real arm, so they are listed but not chosen.
+A trial whose plant diverges is shown as nan.
 """
 
 from __future__ import annotations
@@ -30,8 +37,13 @@ def _floats(text: str) -> list[float]:
     return vals
 
 
-def grid_rmse(cfg, kps: list[float], kds: list[float]) -> np.ndarray:
-    """RMSE [deg] of one PD-alone trial for each (kp, kd); NaN where the plant diverged."""
+STEP_S = 3.0  #: [s] length of the held step of the stability check
+TAIL_S = 1.0  #: [s] the window at its end whose peak-to-peak angle must be small
+
+
+def grid_rmse(cfg, kps: list[float], kds: list[float]) -> tuple[np.ndarray, np.ndarray]:
+    """Per (kp, kd): RMSE [deg] of one PD-alone trial of the task, and the peak-to-peak angle
+    [deg] over the last ``TAIL_S`` of a held step of the task's amplitude; NaN where diverged."""
     from plant import PamArm, PDController, PlantDivergedError
 
     from .config import Phase
@@ -40,16 +52,22 @@ def grid_rmse(cfg, kps: list[float], kds: list[float]) -> np.ndarray:
 
     arm = PamArm(cfg.plant, dt_s=cfg.dt_s)
     phase = Phase("pd_grid", "pd", False, 1)
-    out = np.full((len(kps), len(kds)), np.nan)
+    step_cfg = dataclasses.replace(
+        cfg, trajectory=dataclasses.replace(cfg.trajectory, kind="step", duration_s=STEP_S))
+    tail = round(TAIL_S / cfg.dt_s)
+    rmse = np.full((len(kps), len(kds)), np.nan)
+    p2p = np.full((len(kps), len(kds)), np.nan)
     for i, kp in enumerate(kps):
         for j, kd in enumerate(kds):
             pd = PDController(dataclasses.replace(cfg.pd, kp=kp, kd=kd), dt_s=cfg.dt_s)
             try:
                 r = run_trial(cfg, phase, arm, pd, None)
+                rmse[i, j] = trial_metrics(r.series["desired_deg"], r.series["measured_deg"])["rmse_deg"]
+                q = run_trial(step_cfg, phase, arm, pd, None).series["measured_deg"][-tail:]
+                p2p[i, j] = float(q.max() - q.min())
             except PlantDivergedError:
                 continue
-            out[i, j] = trial_metrics(r.series["desired_deg"], r.series["measured_deg"])["rmse_deg"]
-    return out
+    return rmse, p2p
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -58,6 +76,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--kp", type=_floats, default=None, help="comma-separated kp values [Pa/rad]")
     p.add_argument("--kd", type=_floats, default=None, help="comma-separated kd values [Pa s/rad]")
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
+    p.add_argument("--settle-deg", type=float, default=0.2,
+                   help="largest peak-to-peak angle at the end of a held step for gains to count as stable")
     p.add_argument("--csv", type=Path, default=None, help="write the grid here")
     p.add_argument("--figure", type=Path, default=None, help="write a heat map here")
     args = p.parse_args(argv)
@@ -72,17 +92,25 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     kps = args.kp or [cfg.pd.kp * f for f in (0.25, 0.5, 1.0, 2.0, 4.0)]
     kds = args.kd or [cfg.pd.kd * f for f in (0.0, 0.5, 1.0, 2.0, 4.0)]
-    rmse = grid_rmse(cfg, kps, kds)
+    rmse, p2p = grid_rmse(cfg, kps, kds)
+    stable = p2p < args.settle_deg
 
-    print(f"PD-alone RMSE [deg] on {args.config} (rows kp [Pa/rad], columns kd [Pa s/rad])")
+    print(f"PD-alone RMSE [deg] on {args.config} (rows kp [Pa/rad], columns kd [Pa s/rad]);")
+    print(f"'*' marks gains whose held step does not settle (peak-to-peak >= {args.settle_deg} deg over the last {TAIL_S:g} s)")
     print("kp \\ kd".rjust(12) + "".join(f"{kd:>11.4g}" for kd in kds))
-    for kp, row in zip(kps, rmse):
-        print(f"{kp:>12.4g}" + "".join(f"{v:>11.3f}" for v in row))
-    if np.all(np.isnan(rmse)):
-        print("every grid point diverged", file=sys.stderr)
+    for kp, row, ok in zip(kps, rmse, stable):
+        print(f"{kp:>12.4g}" + "".join(f"{v:>10.3f}{' ' if o else '*'}" for v, o in zip(row, ok)))
+    if not stable.any():
+        print("no grid point settles; lower the gains", file=sys.stderr)
         return 1
-    i, j = np.unravel_index(np.nanargmin(rmse), rmse.shape)
-    print(f"best: kp = {kps[i]:.6g} Pa/rad, kd = {kds[j]:.6g} Pa s/rad, RMSE = {rmse[i, j]:.3f} deg")
+    masked = np.where(stable, rmse, np.inf)
+    i, j = np.unravel_index(np.argmin(masked), rmse.shape)
+    print(f"best stable: kp = {kps[i]:.6g} Pa/rad, kd = {kds[j]:.6g} Pa s/rad, RMSE = {rmse[i, j]:.3f} deg"
+          f" (step peak-to-peak {p2p[i, j]:.3f} deg)")
+    if np.nanmin(rmse) < rmse[i, j]:
+        a, b = np.unravel_index(np.nanargmin(rmse), rmse.shape)
+        print(f"lowest RMSE overall: kp = {kps[a]:.6g}, kd = {kds[b]:.6g}, RMSE = {rmse[a, b]:.3f} deg,"
+              f" but its step keeps oscillating ({p2p[a, b]:.3f} deg peak-to-peak)")
     if i in (0, len(kps) - 1) or j in (0, len(kds) - 1):
         print("note: the best point lies on the grid's edge; widen the grid", file=sys.stderr)
 
@@ -90,10 +118,11 @@ def main(argv: list[str] | None = None) -> int:
         args.csv.parent.mkdir(parents=True, exist_ok=True)
         with open(args.csv, "w", newline="") as f:
             w = csv.writer(f)
-            w.writerow(["kp_pa_per_rad", "kd_pa_s_per_rad", "rmse_deg"])
+            w.writerow(["kp_pa_per_rad", "kd_pa_s_per_rad", "rmse_deg", "step_p2p_deg", "stable"])
             for a, kp in enumerate(kps):
                 for b, kd in enumerate(kds):
-                    w.writerow([kp, kd, "" if np.isnan(rmse[a, b]) else f"{rmse[a, b]:.6f}"])
+                    w.writerow([kp, kd, "" if np.isnan(rmse[a, b]) else f"{rmse[a, b]:.6f}",
+                                "" if np.isnan(p2p[a, b]) else f"{p2p[a, b]:.6f}", bool(stable[a, b])])
     if args.figure:
         import matplotlib
 
@@ -109,9 +138,10 @@ def main(argv: list[str] | None = None) -> int:
         for a in range(len(kps)):
             for b in range(len(kds)):
                 if not np.isnan(rmse[a, b]):
-                    ax.text(b, a, f"{rmse[a, b]:.2f}", ha="center", va="center", fontsize=7, color="w")
+                    ax.text(b, a, f"{rmse[a, b]:.2f}" + ("" if stable[a, b] else "*"),
+                            ha="center", va="center", fontsize=7, color="w")
         ax.plot(j, i, "rs", mfc="none", ms=14)
-        ax.set_title("PD-alone RMSE [deg]")
+        ax.set_title("PD-alone RMSE [deg] (* = step does not settle)")
         fig.colorbar(im, ax=ax)
         args.figure.parent.mkdir(parents=True, exist_ok=True)
         fig.savefig(args.figure, dpi=110, bbox_inches="tight")
