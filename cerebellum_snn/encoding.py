@@ -16,7 +16,9 @@ Inferior olive (first half agonist, second half antagonist)::
     r_ag  = r0 + (r_max - r0) clip(+e, 0, 1)
     r_ant = r0 + (r_max - r0) clip(-e, 0, 1)
 
-one Bernoulli draw per step. ``e`` is the dimensionless teaching error computed by the caller.
+one Bernoulli draw per step (``io_code: one_sided``), or, with ``io_code: push_pull``,
+``r_ag = max(r0 + (r_max - r0) e, 0)`` and ``r_ant = max(r0 - (r_max - r0) e, 0)`` (e clipped to
+[-1, 1]). ``e`` is the dimensionless teaching error computed by the caller.
 The 1-10 Hz range is EDLUT's (Abadia et al. 2021: 1 + 9 (tanh(.)+1)/2 Hz); we use the linear
 ramp so that |e| = 1 is the full rate.
 
@@ -111,12 +113,17 @@ class OliveEncoder:
         self._p0 = encoding.io_baseline_rate_hz * dt_ms / 1000.0
         self._p_span = (encoding.io_max_rate_hz - encoding.io_baseline_rate_hz) * dt_ms / 1000.0
         self._p = np.empty(2 * self.half)
+        self._push_pull = encoding.io_code == "push_pull"
 
     def probabilities(self, teaching_error: float) -> np.ndarray:
         """Spike probability of every IO cell this step."""
         e = min(max(float(teaching_error), -1.0), 1.0)
-        self._p[: self.half] = self._p0 + self._p_span * max(e, 0.0)
-        self._p[self.half :] = self._p0 + self._p_span * max(-e, 0.0)
+        if self._push_pull:
+            self._p[: self.half] = max(self._p0 + self._p_span * e, 0.0)
+            self._p[self.half :] = max(self._p0 - self._p_span * e, 0.0)
+        else:
+            self._p[: self.half] = self._p0 + self._p_span * max(e, 0.0)
+            self._p[self.half :] = self._p0 + self._p_span * max(-e, 0.0)
         return self._p
 
     def encode(self, teaching_error: float) -> np.ndarray:

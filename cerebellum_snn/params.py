@@ -186,14 +186,15 @@ class NeuronParams:
 class LearningParams:
     """The GR->PK rule (Zhang et al. 2021, Eqs. 1-3) and its weight bounds.
 
-    The default kernel time constant puts the kernel's peak, at ``tau ln(4) / 3`` before the IO
+    Defaults: ``nu1`` ours (a few seconds of full-rate error move the active weights by tens
+    of percent); ``nu0`` drift-balanced for the push-pull IO baseline of 5 Hz. The default kernel time constant puts the kernel's peak, at ``tau ln(4) / 3`` before the IO
     spike, 100 ms before it: the delay the EDLUT models use (REFERENCES.md, Sect. 1). ``nu0`` is
     chosen so that weights do not drift at zero error: ``nu0 = 0.75 tau nu1 r_IO0`` with the IO
     baseline ``encoding.io_baseline_rate_hz`` (checked by :class:`CerebellumParams`).
     """
 
-    nu0: float = 4.86e-4  #: LTP per GR spike (Eq. 1) [mV]
-    nu1: float = 3.0e-3  #: LTD rate (Eq. 2) [mV per unit of kernel sum]
+    nu0: float = 4.86e-3  #: LTP per GR spike (Eq. 1) [mV]
+    nu1: float = 6.0e-3  #: LTD rate (Eq. 2) [mV per unit of kernel sum]
     tau_kernel_ms: float = 216.0  #: time unit of the kernel K((t_k - t)/tau) (Eq. 3) [ms]
     w_init: float = 1.2  #: mean initial GR->PK weight [mV]
     w_init_jitter: float = 0.2  #: initial weights uniform in w_init * (1 +- jitter) [fraction]
@@ -242,7 +243,11 @@ class EncodingParams:
     #: weight of measured-state MF onto GR relative to desired-state MF (0: GR code the desired
     #: state only, a pure feed-forward inverse model; the measured MF still drive the DCN) [-]
     measured_weight: float = 0.0
-    io_baseline_rate_hz: float = 1.0  #: IO rate at zero teaching error [Hz]
+    #: ``"one_sided"``: each half codes one sign, the other half stays at baseline (EDLUT);
+    #: ``"push_pull"``: the other half moves down by the same amount (clipped at 0 Hz), so a
+    #: zero-mean error leaves the mean IO rate, and hence the weights' drift, unchanged
+    io_code: typing.Literal["one_sided", "push_pull"] = "push_pull"
+    io_baseline_rate_hz: float = 5.0  #: IO rate at zero teaching error [Hz]
     io_max_rate_hz: float = 10.0  #: IO rate at |teaching error| >= 1 in the half of that sign [Hz]
 
     def __post_init__(self) -> None:
@@ -257,6 +262,8 @@ class EncodingParams:
             and all(isinstance(n, int) and not isinstance(n, bool) and n > 0 for n in self.gr_grid)
         ):
             problems.append(("gr_grid", f"must be (angle bins, velocity bins), two integers > 0, got {self.gr_grid!r}"))
+        if self.io_code not in ("one_sided", "push_pull"):
+            problems.append(("io_code", f"must be 'one_sided' or 'push_pull', got {self.io_code!r}"))
         if not problems:
             if self.mf_baseline_rate_hz > self.mf_max_rate_hz:
                 problems.append(("mf_baseline_rate_hz", f"must be <= mf_max_rate_hz ({self.mf_max_rate_hz} Hz), got {self.mf_baseline_rate_hz}"))
@@ -274,8 +281,8 @@ class DecodingParams:
     and a 30 ms moving average, REFERENCES.md Sect. 2).
     """
 
-    filter_tau_ms: float = 20.0  #: low-pass time constant of the DCN rate [ms]
-    gain_pa_per_hz: float = 1000.0  #: command per Hz of agonist-minus-antagonist rate [Pa/Hz]
+    filter_tau_ms: float = 30.0  #: low-pass time constant of the DCN rate [ms]
+    gain_pa_per_hz: float = 3000.0  #: command per Hz of agonist-minus-antagonist rate [Pa/Hz]
 
     def __post_init__(self) -> None:
         problems: Problems = []
@@ -308,12 +315,13 @@ class ConnectivityParams:
 class DelayParams:
     """Afferent delays, ring buffers in the controller (DESIGN.md). Multiples of dt.
 
-    Defaults 0: the MF code the desired trajectory, which the controller generates itself, and
-    the plant model has its own lags. EDLUT uses 50 ms (MF) and 40 ms (IO); Luque 2011 100 ms (IO).
+    MF 0 ms: the MF code the desired trajectory, which the controller generates itself. IO
+    100 ms: the climbing-fibre delay of Luque et al. 2011 (EDLUT_BAXTER: 40 ms); in the closed
+    loop on the shipped sine it gave a better-phased command than 0 ms (docs/cerebellum.md).
     """
 
     mf_delay_ms: float = 0.0  #: delay of the joint state reaching the MF encoder [ms]
-    io_delay_ms: float = 0.0  #: delay of the teaching error reaching the IO encoder [ms]
+    io_delay_ms: float = 100.0  #: delay of the teaching error reaching the IO encoder [ms]
 
     def __post_init__(self) -> None:
         problems: Problems = []

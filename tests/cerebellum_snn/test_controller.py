@@ -107,20 +107,28 @@ def test_mossy_fibre_receptive_fields():
     np.testing.assert_allclose(rng_rate, prob, atol=0.03)
 
 
-def test_olive_code_signs_and_rates():
-    p = CerebellumParams()
+@pytest.mark.parametrize("code, baseline_hz", [("one_sided", 1.0), ("push_pull", 5.0)])
+def test_olive_code_signs_and_rates(code, baseline_hz):
+    enc_p = dataclasses.replace(CerebellumParams().encoding, io_code=code, io_baseline_rate_hz=baseline_hz)
+    p = CerebellumParams(encoding=enc_p, learning=dataclasses.replace(CerebellumParams().learning, drift_tolerance=float("inf")))
     enc = OliveEncoder(p.sizes, p.encoding, 1.0, np.random.default_rng(0))
-    base, top = p.encoding.io_baseline_rate_hz / 1000.0, p.encoding.io_max_rate_hz / 1000.0
-    np.testing.assert_allclose(enc.probabilities(0.0), base)
-    pr = enc.probabilities(2.0).copy()
+    base, top = baseline_hz / 1000.0, p.encoding.io_max_rate_hz / 1000.0
+    np.testing.assert_allclose(enc.probabilities(0.0), base)  # zero error: baseline everywhere
+    pr = enc.probabilities(2.0).copy()  # |e| >= 1: the agonist half at the maximum rate
     np.testing.assert_allclose(pr[:80], top)
-    np.testing.assert_allclose(pr[80:], base)
-    pr = enc.probabilities(-0.5).copy()
-    np.testing.assert_allclose(pr[:80], base)
+    np.testing.assert_allclose(pr[80:], base if code == "one_sided" else max(2 * base - top, 0.0))
+    pr = enc.probabilities(-0.5).copy()  # negative error: the antagonist half goes up
     np.testing.assert_allclose(pr[80:], base + 0.5 * (top - base))
+    np.testing.assert_allclose(pr[:80], base if code == "one_sided" else base - 0.5 * (top - base))
     rate = np.mean([enc.encode(1.0) for _ in range(20000)], axis=0) * 1000.0
     assert rate[:80].mean() == pytest.approx(10.0, rel=0.05)
-    assert rate[80:].mean() == pytest.approx(1.0, rel=0.15)
+    if code == "one_sided":
+        assert rate[80:].mean() == pytest.approx(baseline_hz, rel=0.15)
+    else:
+        # push-pull: a zero-mean error leaves the mean rate of each half at the baseline
+        e = np.sin(np.linspace(0, 2 * np.pi, 1000, endpoint=False))
+        mean_p = np.mean([enc.probabilities(x).copy() for x in e], axis=0)
+        np.testing.assert_allclose(mean_p, base, rtol=1e-9)
 
 
 def test_decoder_sign_and_steady_state():
@@ -152,8 +160,9 @@ def test_learning_moves_the_command_the_way_the_teacher_asks(error):
     drive(ctrl, 4000, error=error)
     after = mean_command(ctrl)
     gain = ctrl.params.decoding.gain_pa_per_hz
-    # at least 2 Hz of agonist-minus-antagonist DCN rate per cell in the asked direction
-    assert error * (after - before) > 2.0 * gain, (before, after)
+    # at least 4 Hz of agonist-minus-antagonist DCN rate per cell in the asked direction
+    # (measured: +-40 kPa = 13 Hz at the default gain, seed 0)
+    assert error * (after - before) > 4.0 * gain, (before, after)
 
 
 @pytest.mark.parametrize("dt_ms", [1.0, 0.5])
@@ -165,7 +174,8 @@ def test_network_and_controller_agree_on_the_step(dt_ms):
     for layer in ctrl.network.layers.values():
         assert float(layer.dt) == dt_ms
     # the IO encoder's per-step probability is its rate in Hz times dt in s
-    assert ctrl.io_encoder.probabilities(0.0)[0] == pytest.approx(1.0 * dt_ms / 1000.0)
+    rate_hz = ctrl.params.encoding.io_baseline_rate_hz
+    assert ctrl.io_encoder.probabilities(0.0)[0] == pytest.approx(rate_hz * dt_ms / 1000.0)
 
 
 @pytest.mark.slow
