@@ -8,11 +8,17 @@ A sweep file::
     base: ../ff_pd.yaml              # relative to the sweep file
     grid:                            # every combination of these is one grid point
       pd.kp: [5.0e+5, 1.0e+6]
+      cerebellum.decoding.gain_pa_per_hz: [null, {times: 2}]   # the base's value, twice it
       gr_count:                      # a paired entry: a list of mappings, each sets several keys
         - {cerebellum.sizes.gr: 100, cerebellum.encoding.gr_grid: [10, 10]}
         - {cerebellum.sizes.gr: 400, cerebellum.encoding.gr_grid: [20, 20]}
     seeds: [0, 1, 2]                 # every grid point runs once per seed
     set: {phases.1.trials: 10}       # optional fixed overrides, applied first
+
+A grid value ``null`` keeps the base config's value (after ``set``; named ``base`` in run
+directory names), and ``{times: k}`` is ``k`` times it (named ``x<k>``), so an ablation file states
+its question relative to the main config and stays valid when that config is retuned. The
+summary shows the resolved value.
 
 Each run is the single-run path: the base file's mapping plus ``--set`` overrides (``set``, then
 the grid point, then ``seed``) through :func:`experiments.config.config_from_dict`, then
@@ -130,8 +136,12 @@ def name_value(value: Any) -> str:
 
 
 def run_name(values: Iterable[tuple[str, Any]], seed: int) -> str:
-    """``key=value,...,seed=N``, stable for the same values; long names get a hash suffix."""
-    parts = [f"{_SAFE_RE.sub('_', k)}={name_value(v)}" for k, v in values] + [f"seed={seed}"]
+    """``key=value,...,seed=N``, stable for the same values; long names get a hash suffix.
+
+    ``values`` pairs each dotted key with its value (spelled by :func:`name_value` unless it is
+    a string already, such as ``base`` or ``x0.5``).
+    """
+    parts = [f"{_SAFE_RE.sub('_', k)}={_SAFE_RE.sub('_', v) if isinstance(v, str) else name_value(v)}" for k, v in values] + [f"seed={seed}"]
     name = ",".join(parts)
     if len(name) > MAX_RUN_NAME:
         digest = hashlib.sha1(name.encode()).hexdigest()[:10]
@@ -152,6 +162,42 @@ def _check_key(src: str, where: str, key: Any, problems: list) -> bool:
     return True
 
 
+def _is_relative(value: Any) -> bool:
+    """``{times: k}``: a grid value relative to the base config's value."""
+    return isinstance(value, dict) and list(value) == ["times"]
+
+
+def base_value(cfg: Config, key: str) -> Any:
+    """The value at dotted ``key`` of a built config (list items by index), as plain data."""
+    node: Any = cfg
+    for part in key.split("."):
+        node = node[int(part)] if isinstance(node, tuple) else getattr(node, part)
+    return to_plain(node)
+
+
+def _resolve(base_cfg: Config, key: str, raw: Any) -> tuple[Any, str, str | None]:
+    """A grid value -> (value, its run-name spelling, its --set override or None).
+
+    ValueError says what is wrong with a relative value.
+    """
+    if raw is None:
+        return base_value(base_cfg, key), "base", None
+    if _is_relative(raw):
+        k = raw["times"]
+        base = base_value(base_cfg, key)
+        if not (isinstance(k, (int, float)) and not isinstance(k, bool) and math.isfinite(k)):
+            raise ValueError(f"times must be a finite number, got {k!r}")
+        if isinstance(base, bool) or not isinstance(base, (int, float)):
+            raise ValueError(f"times needs a numeric base value, got {base!r}")
+        value = base * k
+        if field_hint(Config, key) is int:
+            if abs(value - round(value)) > 1e-9:
+                raise ValueError(f"{k} x {base} = {value} is not a whole number, as {key} must be")
+            value = int(round(value))
+        return value, f"x{name_value(k)}", f"{key}={yaml_value(value)}"
+    return raw, name_value(raw), f"{key}={yaml_value(raw)}"
+
+
 def _parse_axes(src: str, grid: Any, problems: list) -> list[Axis]:
     if grid is None:
         return []
@@ -164,7 +210,7 @@ def _parse_axes(src: str, grid: Any, problems: list) -> list[Axis]:
         if not isinstance(values, list) or not values:
             problems.append((src, where, f"must be a non-empty list of values, got {values!r}"))
             continue
-        mappings = [isinstance(v, dict) for v in values]
+        mappings = [isinstance(v, dict) and not _is_relative(v) for v in values]
         if all(mappings):
             keys = list(values[0])
             bad = False
@@ -251,14 +297,38 @@ def load_sweep(path: str | Path) -> Sweep:
 
     if problems or base_path is None:
         raise ConfigError(problems)
+    base_cfg = None
+    if any(raw is None or _is_relative(raw) for axis in axes for point in axis.points for raw in point):
+        try:
+            base_cfg = config_from_dict(base_data, str(base_path), fixed)
+        except ConfigError as err:
+            raise ConfigError([(b_src, key, f"{msg} (null and times: grid values are relative to the base "
+                                            f"config with set: applied, which must be valid itself)")
+                               for b_src, key, msg in err.problems]) from None
+
+    resolved: dict[tuple[str, str], tuple[Any, str, str | None]] = {}
+    for axis in axes:
+        for i, point in enumerate(axis.points):
+            for key, raw in zip(axis.keys, point):
+                try:
+                    resolved[key, yaml_value(raw)] = _resolve(base_cfg, key, raw)
+                except ValueError as err:
+                    where = f"grid.{axis.label}" + (f".{i}.{key}" if len(axis.keys) > 1 else f".{i}")
+                    problems.append((src, where, str(err)))
+    if problems:
+        raise ConfigError(problems)
 
     runs = []
     run_problems: dict[tuple[str, str, str], list[str]] = {}
     for combo in itertools.product(*(axis.points for axis in axes)):
-        values = tuple((k, v) for axis, point in zip(axes, combo) for k, v in zip(axis.keys, point))
+        raws = [(k, v) for axis, point in zip(axes, combo) for k, v in zip(axis.keys, point)]
+        res = [resolved[k, yaml_value(v)] for k, v in raws]
+        values = tuple((k, r[0]) for (k, _), r in zip(raws, res))
+        grid_overrides = tuple(r[2] for r in res if r[2] is not None)
+        spelled = [(k, r[1]) for (k, _), r in zip(raws, res)]
         for seed in seeds:
-            overrides = tuple(fixed) + tuple(f"{k}={yaml_value(v)}" for k, v in values) + (f"seed={seed}",)
-            rname = run_name(values, seed)
+            overrides = tuple(fixed) + grid_overrides + (f"seed={seed}",)
+            rname = run_name(spelled, seed)
             try:
                 cfg = config_from_dict(base_data, str(base_path), overrides)
             except ConfigError as err:

@@ -108,6 +108,35 @@ def test_paired_entries_set_several_keys_and_names_are_stable(tmp_path):
         sweep_mod.load_sweep(bad)
 
 
+def test_null_keeps_the_base_value_and_times_scales_it(tmp_path):
+    path = write_sweep(tmp_path, (
+        "grid:\n"
+        "  cerebellum.decoding.gain_pa_per_hz: [null, {times: 2}]\n"
+        "  cerebellum.sizes.gr:\n"
+        "    - {cerebellum.sizes.gr: {times: 4}, cerebellum.encoding.gr_grid: [20, 20]}\n"
+        "seeds: [0]\n"
+        "set: {pd.kp: 2.0e+6}\n"
+    ))
+    sweep = sweep_mod.load_sweep(path)
+    base = sweep_mod.load_sweep(path).runs[0].config
+    gain = base.cerebellum.decoding.gain_pa_per_hz
+    gr = sweep_mod.config_from_dict(sweep.base_data, "b", ["pd.kp=2.0e+6"]).cerebellum.sizes.gr
+    first, second = sweep.runs
+    assert first.name == "cerebellum.decoding.gain_pa_per_hz=base,cerebellum.sizes.gr=x4,cerebellum.encoding.gr_grid=20x20,seed=0"
+    assert second.name.startswith("cerebellum.decoding.gain_pa_per_hz=x2,")
+    assert dict(first.values)["cerebellum.decoding.gain_pa_per_hz"] == gain
+    assert second.config.cerebellum.decoding.gain_pa_per_hz == 2 * gain
+    assert second.config.cerebellum.sizes.gr == 4 * gr and second.config.pd.kp == 2.0e6
+    assert not any(o.startswith("cerebellum.decoding") for o in first.overrides)  # null: no override at all
+
+    bad = write_sweep(tmp_path, "grid: {cerebellum.sizes.gr: [{times: 0.333}], pd.kp: [{times: x}]}\nseeds: [0]\n", name="bad")
+    with pytest.raises(ConfigError) as info:
+        sweep_mod.load_sweep(bad)
+    text = str(info.value)
+    assert "grid.cerebellum.sizes.gr.0: " in text and "not a whole number" in text
+    assert "grid.pd.kp.0: times must be a finite number" in text
+
+
 def test_long_run_names_stay_short_and_distinct():
     a = sweep_mod.run_name([("x." * 60 + "a", 1)], 0)
     b = sweep_mod.run_name([("x." * 60 + "a", 2)], 0)
