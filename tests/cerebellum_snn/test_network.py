@@ -134,3 +134,17 @@ def test_granule_activity_follows_the_phase():
     active = [set(np.flatnonzero(q > 5)) for q in quarter]
     assert all(0 < len(a) < 60 for a in active), [len(a) for a in active]
     assert len(active[0] & active[2]) < 0.5 * len(active[0])  # opposite phases, different cells
+
+
+def test_other_sizes_build_and_run():
+    from cerebellum_snn.params import EncodingParams, SizeParams
+
+    p = CerebellumParams(
+        sizes=SizeParams(mf=40, gr=24, pk=20, io=20, dcn=20),
+        encoding=dataclasses.replace(EncodingParams(), gr_grid=(6, 4)),
+    )
+    ctrl = CerebellarController(p, seed=0)
+    spikes, u = run(ctrl, 300, error=lambda n: 1.0)
+    assert {k: spikes[k].shape[1] for k in LAYER_NAMES} == {"mf": 40, "io": 20, "gr": 24, "pk": 20, "dcn": 20}
+    assert ctrl.gr_pk_weights.shape == (24, 20)
+    assert np.isfinite(u).all() and spikes["gr"].any()
