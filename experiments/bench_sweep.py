@@ -1,0 +1,94 @@
+"""Sweep throughput: runs per second with 1 and with 2 local workers on the same sweep.
+
+    python -m experiments.bench_sweep [--runs 8] [--duration-s 1.0] [--train-trials 2] [--json]
+
+The sweep is the main config (``configs/ff_pd.yaml``) with short trials, one grid point and
+``--runs`` seeds, so every run does the same work. Each pool is started and its workers have
+imported torch, BindsNET and the plant before the clock starts (a sweep pays that once, not per
+run); the clock then covers the whole sweep: every run, its files and figures, ``summary.csv``
+and ``summary.png``. Run it on a quiet machine: another job on the cores shows up as a lower
+ratio. A benchmark, not a test: it asserts nothing.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import tempfile
+import time
+from pathlib import Path
+
+from . import sweep as sweep_mod
+
+
+def _base_config() -> Path:
+    here = Path(__file__).resolve().parents[1] / "configs" / "ff_pd.yaml"
+    return here if here.exists() else Path("configs/ff_pd.yaml").resolve()
+
+
+def _ready(seconds: float) -> int:
+    """A warm-up task: holds its worker so that every worker of the pool gets one."""
+    time.sleep(seconds)
+    return os.getpid()
+
+
+def write_bench_sweep(folder: Path, runs: int, duration_s: float, train_trials: int) -> Path:
+    path = folder / "bench.yaml"
+    path.write_text(
+        f"base: {_base_config()}\n"
+        f"seeds: {list(range(runs))}\n"
+        f"set: {{trajectory.duration_s: {duration_s}, phases.1.trials: {train_trials}}}\n"
+    )
+    return path
+
+
+def measure(sweep: sweep_mod.Sweep, workers: int, out: Path) -> dict:
+    """Runs per second of ``sweep`` on a warmed pool of ``workers`` spawn processes."""
+    executor = sweep_mod.local_executor(workers)
+    try:
+        pids = set(executor.map(_ready, [1.0] * workers))
+        if len(pids) != workers:
+            raise RuntimeError(f"warm-up reached {len(pids)} of {workers} workers")
+        t0 = time.perf_counter()
+        rows = sweep_mod.run_sweep(sweep, out, executor)
+        elapsed = time.perf_counter() - t0
+    finally:
+        executor.shutdown(wait=True)
+    failed = [r for r in rows if r["status"] != "finished"]
+    if failed:
+        raise RuntimeError(f"{len(failed)} run(s) failed, e.g. {failed[0]['error']}")
+    run_wall = [r["wall_s"] for r in rows]
+    return {"workers": workers, "runs": len(rows), "elapsed_s": elapsed, "runs_per_s": len(rows) / elapsed,
+            "mean_run_wall_s": sum(run_wall) / len(run_wall)}
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m experiments.bench_sweep", description=__doc__.splitlines()[0])
+    p.add_argument("--runs", type=int, default=8, help="runs in the sweep (seeds of one grid point; default 8)")
+    p.add_argument("--duration-s", type=float, default=1.0, help="trial length [s] (default 1.0)")
+    p.add_argument("--train-trials", type=int, default=2, help="training trials per run (default 2)")
+    p.add_argument("--json", action="store_true", help="print the figures as JSON")
+    args = p.parse_args(argv)
+
+    with tempfile.TemporaryDirectory(prefix="bench_sweep_") as tmp:
+        folder = Path(tmp)
+        sweep = sweep_mod.load_sweep(write_bench_sweep(folder, args.runs, args.duration_s, args.train_trials))
+        results = [measure(sweep, w, folder / f"w{w}") for w in (1, 2)]
+    ratio = results[1]["runs_per_s"] / results[0]["runs_per_s"]
+    report = {"cpu_count": os.cpu_count(), "runs": args.runs, "duration_s": args.duration_s,
+              "train_trials": args.train_trials, "results": results, "speedup_2_over_1": ratio}
+    if args.json:
+        print(json.dumps(report, indent=2))
+        return 0
+    print(f"sweep: {args.runs} runs of ff_pd.yaml, {args.duration_s} s trials, {args.train_trials} training trials "
+          f"({os.cpu_count()} cores)")
+    print("workers  elapsed [s]  runs/s  mean run wall_s [s]")
+    for r in results:
+        print(f"{r['workers']:>7}  {r['elapsed_s']:>11.2f}  {r['runs_per_s']:>6.3f}  {r['mean_run_wall_s']:>19.2f}")
+    print(f"2 workers / 1 worker: {ratio:.2f}x runs/s")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
