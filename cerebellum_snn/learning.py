@@ -94,8 +94,8 @@ class CerebellarSTDP(LearningRule):
 
     Notes
     -----
-    State: the two traces ``trace_slow`` (tau) and ``trace_fast`` (tau/4), shape
-    ``[batch, n_gr]``, on this object. ``Network.reset_state_variables`` does not reach a
+    State: ``traces``, shape ``[2, batch, n_gr]``: ``trace_slow`` (tau) and ``trace_fast``
+    (tau/4), on this object. ``nu0``, ``nu1`` and ``tau_kernel`` are read once, here. ``Network.reset_state_variables`` does not reach a
     learning rule, so call :meth:`reset_state_variables` with it. When ``Network.learning`` is
     False, BindsNET does not call the rule and the traces stand still; the controller restarts
     them (``reset_state_variables``) whenever learning is switched back on.
