@@ -23,6 +23,15 @@ from .schema import SchemaProblems, build, field_hint, to_plain, _MISSING
 
 Controller = Literal["pd", "pd+ff", "ff"]
 
+#: [Pa] highest gauge pressure the muscle takes: Festo DMSP-20, 0-6 bar (REFERENCES.md, Festo
+#: DMSP data). Checked against the supply here until MuscleParams carries its own maximum.
+MUSCLE_MAX_PRESSURE_GAUGE_PA = 6.0e5
+
+#: largest substep / time constant for which the explicit integrators are stable on a linear
+#: first-order lag (the valve opening): h * |lambda| within the real stability interval of
+#: forward Euler (2) and classical RK4 (2.785)
+_STABLE_STEP_RATIO = {"euler": 2.0, "rk4": 2.785}
+
 
 class ParameterError(ValueError):
     """Invalid experiment-level parameters: ``.problems`` is a list of ``(field, message)``."""
@@ -165,6 +174,7 @@ class Config:
             p.append(("dt_ms", f"must be in (0, 10] ms, got {self.dt_ms}"))
         elif not _is_whole(self.trajectory.duration_s * 1e3 / self.dt_ms):
             p.append(("trajectory.duration_s", f"must be a whole number of dt_ms = {self.dt_ms} ms steps, got {self.trajectory.duration_s} s"))
+        p.extend(self._cross_field_problems())
         if not self.phases:
             p.append(("phases", "must list at least one phase"))
         names = [ph.name for ph in self.phases]
@@ -172,6 +182,46 @@ class Config:
             if n in names[:i]:
                 p.append((f"phases.{i}.name", f"duplicate phase name {n!r}; names must be unique"))
         _raise_if(p)
+
+    def _cross_field_problems(self) -> list[tuple[str, str]]:
+        """Checks between groups that no single group can make (dt_ms is known to be valid)."""
+        p = []
+        plant = self.plant
+        supply = plant.valve.supply_pressure_gauge_pa
+        if supply > MUSCLE_MAX_PRESSURE_GAUGE_PA:
+            p.append(("plant.valve.supply_pressure_gauge_pa",
+                      f"must be <= {MUSCLE_MAX_PRESSURE_GAUGE_PA:g} Pa, the highest pressure the muscle takes "
+                      f"(Festo DMSP-20: 6 bar), got {supply:g}"))
+        if not (self.dt_ms > 0 and self.dt_ms <= 10):
+            return p
+        integ = plant.integrator
+        h_s = self.dt_s / integ.substeps
+        tau_s = plant.valve.switching_time_s
+        bound = _STABLE_STEP_RATIO[integ.method]
+        if h_s > bound * tau_s:
+            p.append(("plant.integrator.substeps",
+                      f"the substep dt_ms / substeps = {h_s * 1e3:g} ms must be <= {bound:g} x the valve switching "
+                      f"time ({tau_s * 1e3:g} ms) for the {integ.method} integrator to be stable; "
+                      f"use substeps >= {math.ceil(self.dt_s / (bound * tau_s))}, got {integ.substeps}"))
+        pc = plant.pressure_controller
+        if pc.kind == "pwm" and not _is_whole(pc.pwm_period_s / h_s):
+            p.append(("plant.pressure_controller.pwm_period_s",
+                      f"must be a whole number of plant substeps (dt_ms / substeps = {h_s * 1e3:g} ms), "
+                      f"got {pc.pwm_period_s} s"))
+        if any(ph.controller != "pd" for ph in self.phases):
+            for name in ("mf_delay_ms", "io_delay_ms"):
+                value = getattr(self.cerebellum.delays, name)
+                n = value / self.dt_ms
+                if abs(n - round(n)) > 1e-6:
+                    p.append((f"cerebellum.delays.{name}",
+                              f"must be a whole number of dt_ms = {self.dt_ms} ms ticks, got {value} ms"))
+        limit_deg = math.degrees(plant.arm.angle_limit_rad)
+        reach = abs(self.trajectory.offset_deg) + self.trajectory.amplitude_deg
+        if reach >= limit_deg:
+            p.append(("trajectory.amplitude_deg",
+                      f"|offset_deg| + amplitude_deg must stay inside the arm's end stops "
+                      f"(plant.arm.angle_limit_rad = {limit_deg:.4g} deg), got {reach:g} deg"))
+        return p
 
     @property
     def dt_s(self) -> float:

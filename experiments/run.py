@@ -1,11 +1,17 @@
 """Run one experiment from a YAML config.
 
     python -m experiments.run CONFIG [--set dotted.key=value ...] [--out DIR]
+    python -m experiments.run --resume RUN_DIR
 
 Thin by design: parse arguments, load and validate the whole config (exit status 2 and one line
-per problem, never a traceback), make the run directory, call
+per problem, never a traceback, no run directory), make the run directory, call
 :func:`experiments.experiment.run_experiment`, print the summary table and the run directory.
 torch and BindsNET are imported only once the config is known to be valid.
+
+Exit status: 0 finished; 1 the run failed (a non-finite plant or controller value, or an
+unexpected error: one paragraph on stderr, ``metrics.json`` says ``"failed"`` and why); 2 bad
+config or arguments, or a run directory that cannot be resumed; 128 + signal (130 SIGINT, 143
+SIGTERM) interrupted, resumable with ``--resume RUN_DIR``.
 """
 
 from __future__ import annotations
@@ -20,12 +26,26 @@ def build_parser() -> argparse.ArgumentParser:
         prog="python -m experiments.run",
         description="Run a closed-loop experiment (PD, PD + SNN feed-forward, SNN alone) from a YAML config.",
     )
-    p.add_argument("config", help="experiment config, e.g. configs/ff_pd.yaml")
+    p.add_argument("config", nargs="?", help="experiment config, e.g. configs/ff_pd.yaml")
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
                    help="override one config value by its dotted key, e.g. --set pd.kp=2e5 "
                         "--set phases.1.trials=5 (repeatable; values are YAML)")
     p.add_argument("--out", default="runs", help="parent folder of the run directory (default: runs)")
+    p.add_argument("--resume", metavar="RUN_DIR",
+                   help="continue an interrupted (or failed) run from its last finished trial, with the "
+                        "run directory's config.yaml and saved state; takes no CONFIG and no --set")
     return p
+
+
+def _config_problems(lines: list[str]) -> int:
+    for line in lines:
+        print(f"error: {line}", file=sys.stderr)
+    print(f"error: {len(lines)} problem(s); nothing was run", file=sys.stderr)
+    return 2
+
+
+def _paragraph(text: str) -> str:
+    return " ".join(text.split())
 
 
 def summary_table(metrics: dict) -> str:
@@ -50,20 +70,29 @@ def summary_table(metrics: dict) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = build_parser().parse_args(argv)
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if args.resume is not None and (args.config is not None or args.overrides):
+        parser.error("--resume RUN_DIR takes no CONFIG and no --set (the run directory's config.yaml is used)")
+    if args.resume is None and args.config is None:
+        parser.error("a CONFIG file (or --resume RUN_DIR) is required")
 
     from .config import ConfigError, dump_config, load_config
 
+    if args.resume is not None:
+        return _resume(Path(args.resume))
     try:
         cfg = load_config(args.config, args.overrides)
     except ConfigError as err:
-        for line in err.lines():
-            print(f"error: {line}", file=sys.stderr)
-        print(f"error: {len(err.problems)} problem(s); nothing was run", file=sys.stderr)
-        return 2
+        return _config_problems(err.lines())
 
     from . import rundir
-    from .experiment import run_experiment
+    from .experiment import check_init_weights
+
+    problems = check_init_weights(cfg)
+    if problems:
+        src = "--set" if any(o.strip().startswith("cerebellum.init_weights") for o in args.overrides) else str(args.config)
+        return _config_problems([f"{src}: {key}: {msg}" for key, msg in problems])
 
     run_dir = rundir.new_run_dir(Path(args.out), cfg.name)
     header = f"# resolved config of {args.config}\n# git_commit: {rundir.git_commit()}\n"
@@ -71,7 +100,53 @@ def main(argv: list[str] | None = None) -> int:
         header += "".join(f"# --set {o}\n" for o in args.overrides)
     rundir.write_text(run_dir / "config.yaml", header + dump_config(cfg))
     print(f"run directory: {run_dir}", file=sys.stderr)
-    metrics = run_experiment(cfg, run_dir, config_path=str(args.config), progress=sys.stderr.isatty())
+    return _run(cfg, run_dir, str(args.config), resume=False)
+
+
+def _resume(run_dir: Path) -> int:
+    import json
+
+    from .config import ConfigError, load_config
+
+    if not (run_dir / "config.yaml").is_file():
+        print(f"error: {run_dir}: not a run directory (no config.yaml)", file=sys.stderr)
+        return 2
+    try:
+        cfg = load_config(run_dir / "config.yaml")
+    except ConfigError as err:
+        return _config_problems(err.lines())
+    try:
+        metrics = json.loads((run_dir / "metrics.json").read_text())
+        status, config_path = metrics["status"], metrics["config_path"]
+    except FileNotFoundError:
+        status, config_path = "running", str(run_dir / "config.yaml")  # stopped before the first trial
+    except (OSError, ValueError, KeyError, TypeError) as err:
+        print(f"error: {run_dir / 'metrics.json'}: cannot be read ({err})", file=sys.stderr)
+        return 2
+    if status == "finished":
+        print(f"error: {run_dir}: the run has already finished; nothing to resume", file=sys.stderr)
+        return 2
+    print(f"resuming {run_dir} (status was {status!r})", file=sys.stderr)
+    return _run(cfg, run_dir, config_path, resume=True)
+
+
+def _run(cfg, run_dir: Path, config_path: str, resume: bool) -> int:
+    from .experiment import ResumeError, RunFailed, RunInterrupted, run_experiment
+
+    try:
+        metrics = run_experiment(cfg, run_dir, config_path=config_path, progress=sys.stderr.isatty(),
+                                 resume=resume, handle_signals=True)
+    except ResumeError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    except RunFailed as err:
+        print(f"error: the run failed: {_paragraph(str(err))}. Kept in {run_dir}: every finished trial's "
+              f"metrics (metrics.json, status \"failed\"), the trace so far (trace.npz) and the last "
+              f"good weights (weights.pt).", file=sys.stderr)
+        return 1
+    except RunInterrupted as err:
+        print(f"interrupted: {err}", file=sys.stderr)
+        return err.exit_status
     print(summary_table(metrics))
     print(f"run directory: {run_dir}")
     return 0

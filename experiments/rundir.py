@@ -16,6 +16,15 @@ from pathlib import Path
 from typing import Any, Callable
 
 
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+_FILE_MODE = 0o666 & ~_umask()  #: what open() would give: mkstemp makes files 0600
+
+
 def write_atomic(path: Path, write: Callable[[Any], None], binary: bool = True) -> None:
     """Call ``write(file)`` on a temporary file beside ``path``, fsync, then rename over ``path``."""
     path = Path(path)
@@ -26,6 +35,7 @@ def write_atomic(path: Path, write: Callable[[Any], None], binary: bool = True) 
             write(f)
             f.flush()
             os.fsync(f.fileno())
+        os.chmod(tmp, _FILE_MODE)
         os.replace(tmp, path)
     except BaseException:
         try:
