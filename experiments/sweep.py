@@ -466,11 +466,14 @@ def stale_problems(sweep: Sweep, sweep_dir: Path) -> list[tuple[str, str, str]]:
 
 def _stop_local(executor: cf.ProcessPoolExecutor) -> None:
     """Cancel queued runs and end the worker processes this sweep started."""
+    # the pool has no public way to end running tasks (Python < 3.14): take its processes first,
+    # since shutdown() forgets them
+    procs = list((getattr(executor, "_processes", None) or {}).values())
     executor.shutdown(wait=False, cancel_futures=True)
-    for proc in list(getattr(executor, "_processes", {}).values()):
+    for proc in procs:
         if proc.is_alive():
             proc.terminate()
-    for proc in list(getattr(executor, "_processes", {}).values()):
+    for proc in procs:
         proc.join(timeout=5)
 
 
@@ -525,6 +528,11 @@ def run_sweep(sweep: Sweep, out: str | Path, executor: cf.Executor, progress: bo
     finally:
         if bar is not None:
             bar.close()
+        for run in todo:  # finished in its directory but not yet reported (an interrupt)
+            if run.name not in outcomes:
+                done = finished_outcome(sweep_dir / run.name, run.name)
+                if done is not None:
+                    outcomes[run.name] = done
         rows = write_summary()
         try:
             sweep_report.plot_summary(sweep_dir / "summary.png", sweep, rows)
