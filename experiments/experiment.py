@@ -330,9 +330,13 @@ def run_experiment(cfg: Config, run_dir: Path, config_path: str, progress: bool 
         raise RunFailed(str(err), run_dir, metrics) from None
     except (_Stop, KeyboardInterrupt) as err:
         signum = err.signum if isinstance(err, _Stop) else signal.SIGINT
+        if position[0] < len(cfg.phases):
+            ph = cfg.phases[position[0]]
+            where = f"during phase {ph.name!r}, trial {position[1] + 1} of {ph.trials} (dropped; it reruns on resume)"
+        else:
+            where = "after the last trial"
         _stop(run_dir, metrics, traces, weights, last_state, "interrupted",
-              f"stopped by {signal.Signals(signum).name} before the trial at phase index {position[0]}, "
-              f"trial {position[1]}", timing())
+              f"stopped by {signal.Signals(signum).name} {where}", timing())
         raise RunInterrupted(signum, run_dir, metrics) from None
     except Exception as err:  # a bug or an unexpected error: keep what finished, say where the traceback is
         rundir.write_text(run_dir / "error.txt", traceback.format_exc())

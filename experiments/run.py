@@ -140,9 +140,10 @@ def _run(cfg, run_dir: Path, config_path: str, resume: bool) -> int:
         print(f"error: {err}", file=sys.stderr)
         return 2
     except RunFailed as err:
-        print(f"error: the run failed: {_paragraph(str(err))}. Kept in {run_dir}: every finished trial's "
-              f"metrics (metrics.json, status \"failed\"), the trace so far (trace.npz) and the last "
-              f"good weights (weights.pt).", file=sys.stderr)
+        kept = "every finished trial's metrics (metrics.json, status \"failed\"), the trace so far (trace.npz)"
+        if (run_dir / "weights.pt").exists():
+            kept += " and the weights after the last finished trial (weights.pt, key \"last_trial\")"
+        print(f"error: the run failed: {_paragraph(str(err))}. Kept in {run_dir}: {kept}.", file=sys.stderr)
         return 1
     except RunInterrupted as err:
         print(f"interrupted: {err}", file=sys.stderr)

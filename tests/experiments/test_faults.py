@@ -425,3 +425,57 @@ def test_load_init_weights_errors(tmp_path, make, expect):
     with pytest.raises(InitWeightsError) as err:
         load_init_weights(p, (100, 160))
     assert expect in str(err.value)
+
+
+needs_init_weights_field = pytest.mark.skipif(
+    not hasattr(__import__("cerebellum_snn.params", fromlist=["CerebellumParams"]).CerebellumParams(), "init_weights"),
+    reason="CerebellumParams has no init_weights field yet")
+
+
+@needs_init_weights_field
+def test_init_weights_from_another_run_and_a_shape_mismatch(short_cfg, tmp_path, capsys):
+    first = tmp_path / "first"
+    assert _run([short_cfg, "--out", first, "--set", "phases.1.trials=1"], capsys)[0] == 0
+    weights_pt = _only_run_dir(first) / "weights.pt"
+    learned = torch.load(weights_pt, weights_only=True)["test_ff"]["gr_pk_weights"]
+
+    second = tmp_path / "second"
+    status, _, err = _run([short_cfg, "--out", second, "--set", "phases.1.trials=1",
+                           "--set", f"cerebellum.init_weights={weights_pt}"], capsys)
+    assert status == 0, err
+    run_dir = _only_run_dir(second)
+    assert torch.equal(torch.load(run_dir / "weights.pt", weights_only=True)["initial"]["gr_pk_weights"], learned)
+    assert f"init_weights: {weights_pt}" in (run_dir / "config.yaml").read_text()
+
+    third = tmp_path / "third"
+    status, _, err = _run([short_cfg, "--out", third, "--set", f"cerebellum.init_weights={weights_pt}",
+                           "--set", "cerebellum.sizes.gr=64", "--set", "cerebellum.encoding.gr_grid=[8, 8]"], capsys)
+    assert status == 2
+    assert "--set: cerebellum.init_weights:" in err
+    assert "have shape (100, 160), but the configured network needs (64, 160)" in err
+    assert "Traceback" not in err and not third.exists()
+
+    status, _, err = _run([short_cfg, "--out", third, "--set", f"cerebellum.init_weights={tmp_path / 'nope.pt'}"], capsys)
+    assert status == 2 and "nope.pt: file not found" in err and not third.exists()
+
+
+@pytest.mark.slow
+def test_sigkill_then_resume_gives_the_uninterrupted_metrics(short_cfg, tmp_path, capsys):
+    """No handler runs on SIGKILL: the per-trial resume.pt alone must carry the run on."""
+    out = tmp_path / "killed"
+    proc = subprocess.Popen([sys.executable, "-m", "experiments.run", str(short_cfg), "--out", str(out)],
+                            cwd=REPO, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and proc.poll() is None:
+        found = list(out.glob("*/metrics.json")) if out.exists() else []
+        if found and len(json.loads(found[0].read_text())["phases"].get("train", {}).get("rmse_deg", [])) >= 1:
+            proc.kill()
+            break
+        time.sleep(0.01)
+    proc.wait(timeout=60)
+    assert proc.returncode == -signal.SIGKILL
+    run_dir = _only_run_dir(out)
+    assert _metrics(run_dir)["status"] == "running"
+    assert _run(["--resume", run_dir], capsys)[0] == 0
+    assert _run([short_cfg, "--out", tmp_path / "ref"], capsys)[0] == 0
+    _same_results(_metrics(run_dir), _metrics(_only_run_dir(tmp_path / "ref")))
