@@ -28,9 +28,10 @@ with the overrides written at the top of a run's ``config.yaml`` gives the same 
 The whole sweep is validated before any run starts (exit status 2, one line per problem naming
 the file and the key). Run directories are ``<out>/<name>/<key=value,...,seed=N>/``; a restart
 skips runs whose ``metrics.json`` says ``"status": "finished"`` (and refuses, exit 2, a finished
-run directory whose resolved config differs from the one the sweep now asks for). A run that
-raises is recorded as ``failed`` with its error (traceback in its ``error.txt``) and the others go
-on; it is run again on the next restart. ``summary.csv`` is rewritten atomically as each run ends,
+run directory whose resolved config differs from the one the sweep now asks for); the others
+continue from their last finished trial (``run_experiment(..., resume=True)``). A run that raises
+is recorded as ``failed`` with its error (traceback in its ``error.txt``) and the others go on;
+it is tried again on the next restart. ``summary.csv`` is rewritten atomically as each run ends,
 ``summary.png`` when the sweep ends or is interrupted. Exit status: 0 every run finished, 1 some
 failed, 2 invalid sweep, 130 interrupted.
 """
@@ -384,7 +385,7 @@ def run_one(task: RunTask) -> dict:
     """
     _one_thread()
     from . import rundir
-    from .experiment import run_experiment
+    from .experiment import ResumeError, run_experiment
 
     t0 = time.perf_counter()
     run_dir = Path(task.run_dir)
@@ -395,7 +396,10 @@ def run_one(task: RunTask) -> dict:
         header = (f"# resolved config of {task.base_src}, run {task.name} of a sweep\n"
                   f"# git_commit: {rundir.git_commit()}\n" + "".join(f"# --set {o}\n" for o in task.overrides))
         rundir.write_text(run_dir / "config.yaml", header + dump_config(cfg))
-        metrics = run_experiment(cfg, run_dir, config_path=task.base_src, progress=False)
+        try:  # an interrupted or failed attempt continues from its last finished trial
+            metrics = run_experiment(cfg, run_dir, config_path=task.base_src, progress=False, resume=True)
+        except ResumeError:  # its resume file is of another config or version: start again
+            metrics = run_experiment(cfg, run_dir, config_path=task.base_src, progress=False)
     except Exception as err:  # a failing run is recorded, the sweep goes on
         rundir.write_text(run_dir / "error.txt", traceback.format_exc())
         return {"name": task.name, "status": "failed", "error": _one_line(err),

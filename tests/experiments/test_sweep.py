@@ -163,7 +163,7 @@ def test_the_shipped_ablations_are_all_there():
 def _fake_run(fail_gain: float):
     """A stand-in for run_experiment: raises for one gain, else writes a finished metrics.json."""
 
-    def fake(cfg, run_dir, config_path, progress=False):
+    def fake(cfg, run_dir, config_path, progress=False, resume=False):
         if cfg.cerebellum.decoding.gain_pa_per_hz == fail_gain:
             raise RuntimeError("plant state not finite at t = 0.1 s")
         metrics = {"name": cfg.name, "seed": cfg.seed, "status": "finished", "phases": {},
@@ -196,7 +196,7 @@ def test_a_failing_run_is_recorded_and_the_others_go_on(tmp_path, monkeypatch):
     # a restart runs the failed ones again, and only those
     calls = []
     monkeypatch.setattr(experiment_mod, "run_experiment",
-                        lambda cfg, run_dir, config_path, progress=False: calls.append(run_dir) or _fake_run(-1.0)(cfg, run_dir, config_path))
+                        lambda cfg, run_dir, config_path, progress=False, resume=False: calls.append(run_dir) or _fake_run(-1.0)(cfg, run_dir, config_path))
     with cf.ThreadPoolExecutor(1) as pool:
         rows = sweep_mod.run_sweep(sweep, tmp_path / "runs", pool)
     assert sorted(Path(c).name for c in calls) == sorted(r["run_dir"] for r in failed)
