@@ -217,6 +217,7 @@ def run_experiment(cfg: Config, run_dir: Path, config_path: str, progress: bool 
     :class:`RunInterrupted` or :class:`ResumeError`.
     """
     run_dir = Path(run_dir)
+    resume_file = _resume_path(run_dir, uses_cerebellum(cfg))
     arm = PamArm(cfg.plant, dt_s=cfg.dt_s)
     pd = PDController(cfg.pd, dt_s=cfg.dt_s)
     cerebellum = None
@@ -230,7 +231,8 @@ def run_experiment(cfg: Config, run_dir: Path, config_path: str, progress: bool 
         # (sweeps, other users of the machine) from oversubscribing the cores
         torch.set_num_threads(1)
         cerebellum = CerebellarController(cfg.cerebellum, dt_ms=cfg.dt_ms, seed=cfg.seed)
-        if init_weights_path(cfg) is not None:
+        if init_weights_path(cfg) is not None and not (resume and resume_file.exists()):
+            # (a resumed run restores its weights from resume.pt: the source file is not needed)
             w = load_init_weights(init_weights_path(cfg), tuple(cerebellum.gr_pk_weights.shape))
             cerebellum.load_state_dict({"gr_pk_weights": w})
         weights["initial"] = cerebellum.state_dict()
@@ -248,7 +250,6 @@ def run_experiment(cfg: Config, run_dir: Path, config_path: str, progress: bool 
     start = (0, 0)  # (phase index, trial) of the first trial to run
     simulated = 0.0
     wall_before = 0.0
-    resume_file = _resume_path(run_dir, cerebellum is not None)
     if resume and resume_file.exists():
         saved = _read_resume(resume_file, cfg)
         metrics = json.loads(saved["metrics"])

@@ -479,3 +479,36 @@ def test_sigkill_then_resume_gives_the_uninterrupted_metrics(short_cfg, tmp_path
     assert _run(["--resume", run_dir], capsys)[0] == 0
     assert _run([short_cfg, "--out", tmp_path / "ref"], capsys)[0] == 0
     _same_results(_metrics(run_dir), _metrics(_only_run_dir(tmp_path / "ref")))
+
+
+def test_pd_only_run_with_every_trace_resumes_without_torch_state(tmp_path, capsys, monkeypatch):
+    from experiments import experiment
+
+    cfg = tmp_path / "pd.yaml"
+    cfg.write_text("name: pdonly\ntrajectory: {duration_s: 0.3}\nrecording: {trace_all_trials: true}\n"
+                   "phases:\n  - {name: a, controller: pd, trials: 2}\n  - {name: b, controller: pd, trials: 2}\n")
+    real = experiment.run_trial
+    calls = {"n": 0}
+
+    def run_trial(cfg, phase, arm, pd, cerebellum, trial=0):
+        calls["n"] += 1
+        if calls["n"] == 4:
+            raise KeyboardInterrupt
+        return real(cfg, phase, arm, pd, cerebellum, trial=trial)
+
+    monkeypatch.setattr(experiment, "run_trial", run_trial)
+    assert _run([cfg, "--out", tmp_path / "runs"], capsys)[0] == 130
+    run_dir = _only_run_dir(tmp_path / "runs")
+    assert (run_dir / "resume.json").exists() and not (run_dir / "weights.pt").exists()
+    m = _metrics(run_dir)
+    assert m["status"] == "interrupted" and "during phase 'b', trial 2 of 2" in m["error"]
+    assert {k.rsplit("/", 1)[0] for k in np.load(run_dir / "trace.npz").files} == {"a/0", "a/1", "b/0"}
+    monkeypatch.undo()
+    assert _run(["--resume", run_dir], capsys)[0] == 0
+    assert _run([cfg, "--out", tmp_path / "ref"], capsys)[0] == 0
+    ref = _only_run_dir(tmp_path / "ref")
+    _same_results(_metrics(run_dir), _metrics(ref))
+    a, b = np.load(run_dir / "trace.npz"), np.load(ref / "trace.npz")
+    assert sorted(a.files) == sorted(b.files) and len(a.files) == 4 * 11
+    for key in a.files:
+        np.testing.assert_array_equal(a[key], b[key])
