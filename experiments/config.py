@@ -139,7 +139,11 @@ def _default_phases() -> tuple[Phase, ...]:
 
 @dataclass(frozen=True)
 class Recording:
-    """What the run directory keeps besides metrics."""
+    """What the run directory keeps besides metrics.
+
+    A raster window longer than a trial records the whole trial (not an error: shortened test
+    and sweep configs keep the default window).
+    """
 
     raster_window_s: float = 1.0  #: [s] spike raster of every population, start of the trial
     trace_all_trials: bool = False  #: keep every trial's time series, not only each phase's last
