@@ -256,11 +256,12 @@ def run_experiment(cfg: Config, run_dir: Path, config_path: str, progress: bool 
         start = (int(saved["phase_index"]), int(saved["trial"]))
         simulated = float(saved["simulated_s"])
         wall_before = float(metrics["timing"]["wall_s"])
-        traces = _read_traces(run_dir / "trace.npz")
-        failed_at = metrics.pop("failed_at", None)
-        if failed_at is not None:  # the partial series of the failed trial
-            prefix = f"{failed_at['phase']}/{failed_at['trial']}/"
-            traces = {k: v for k, v in traces.items() if not k.startswith(prefix)}
+        # only finished trials' series: not a failed trial's partial one, nor one that finished
+        # after resume.pt was last written (it runs again)
+        finished = {name: len(pm["rmse_deg"]) for name, pm in metrics["phases"].items()}
+        traces = {k: v for k, v in _read_traces(run_dir / "trace.npz").items()
+                  if int(k.split("/")[1]) < finished.get(k.split("/")[0], 0)}
+        metrics.pop("failed_at", None)
         metrics.pop("error", None)
         metrics["status"] = "running"
         if cerebellum is not None:

@@ -343,10 +343,11 @@ def test_sigint_in_process_then_resume_after_a_fault_and_a_kill(short_cfg, tmp_p
     assert len(_metrics(run_dir)["phases"]["train"]["rmse_deg"]) == 1
 
     monkeypatch.setattr(experiment, "run_trial", real)
-    _diverge_at(monkeypatch, 400)  # the resumed run fails in train trial 3
+    _diverge_at(monkeypatch, 100)  # the resumed run fails in train trial 2, not the phase's last
     status, _, err = _run(["--resume", run_dir], capsys)
-    assert status == 1 and "phase 'train', trial 3 of 3" in err
+    assert status == 1 and "phase 'train', trial 2 of 3" in err
     assert _metrics(run_dir)["status"] == "failed"
+    assert "train/1/time_s" in np.load(run_dir / "trace.npz").files  # the partial series
     monkeypatch.undo()
 
     status, _, err = _run(["--resume", run_dir], capsys)
