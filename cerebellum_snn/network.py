@@ -1,4 +1,4 @@
-"""Builder of the cerebellar BindsNET ``Network`` (Zhang et al. 2021, Sect. 2 and Fig. 2).
+"""Builder of the cerebellar BindsNET ``Network`` (Zhang et al. 2021, Sect. 2 and its topology figure).
 
 Layers (added in this order; names are the keys of ``Network.layers``):
 
