@@ -616,9 +616,17 @@ def main(argv: list[str] | None = None) -> int:
 
     client = None
     if args.scheduler:
-        from distributed import Client
-
-        client = Client(args.scheduler)
+        try:
+            from distributed import Client
+        except ImportError:
+            print("error: --scheduler needs Dask's distributed package: pip install '.[dask]'", file=sys.stderr)
+            return 2
+        try:
+            client = Client(args.scheduler, timeout="20s")
+        except (OSError, TimeoutError, ValueError) as err:
+            print(f"error: --scheduler {args.scheduler}: cannot connect ({_one_line(err)}); nothing was run",
+                  file=sys.stderr)
+            return 2
         executor: cf.Executor = client.get_executor(pure=False)
         where = f"on {args.scheduler}"
     else:
