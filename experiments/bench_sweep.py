@@ -5,8 +5,10 @@
 The sweep is the main config (``configs/ff_pd.yaml``) with short trials, one grid point and
 ``--runs`` seeds, so every run does the same work. Each pool is started and its workers have
 imported torch, BindsNET and the plant before the clock starts (a sweep pays that once, not per
-run); the clock then covers the whole sweep: every run, its files and figures, ``summary.csv``
-and ``summary.png``. Run it on a quiet machine: another job on the cores shows up as a lower
+run). runs/s counts from the first submission to the last run's completion: every run with its
+files and figures and the ``summary.csv`` rewrites; the final ``summary.png`` (drawn once, in
+the sweep process) is shown apart. ``mean run wall_s`` is the runs' own ``timing.wall_s``
+(simulation only): it grows with 2 workers as far as the two cores slow each other down. Run it on a quiet machine: another job on the cores shows up as a lower
 ratio. A benchmark, not a test: it asserts nothing.
 """
 
@@ -50,8 +52,9 @@ def measure(sweep: sweep_mod.Sweep, workers: int, out: Path) -> dict:
         pids = set(executor.map(_ready, [1.0] * workers))
         if len(pids) != workers:
             raise RuntimeError(f"warm-up reached {len(pids)} of {workers} workers")
+        done_at: list[float] = []
         t0 = time.perf_counter()
-        rows = sweep_mod.run_sweep(sweep, out, executor)
+        rows = sweep_mod.run_sweep(sweep, out, executor, on_done=lambda _: done_at.append(time.perf_counter()))
         elapsed = time.perf_counter() - t0
     finally:
         executor.shutdown(wait=True)
@@ -59,8 +62,9 @@ def measure(sweep: sweep_mod.Sweep, workers: int, out: Path) -> dict:
     if failed:
         raise RuntimeError(f"{len(failed)} run(s) failed, e.g. {failed[0]['error']}")
     run_wall = [r["wall_s"] for r in rows]
-    return {"workers": workers, "runs": len(rows), "elapsed_s": elapsed, "runs_per_s": len(rows) / elapsed,
-            "mean_run_wall_s": sum(run_wall) / len(run_wall)}
+    runs_s = done_at[-1] - t0
+    return {"workers": workers, "runs": len(rows), "runs_s": runs_s, "runs_per_s": len(rows) / runs_s,
+            "elapsed_s": elapsed, "mean_run_wall_s": sum(run_wall) / len(run_wall)}
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -83,9 +87,10 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     print(f"sweep: {args.runs} runs of ff_pd.yaml, {args.duration_s} s trials, {args.train_trials} training trials "
           f"({os.cpu_count()} cores)")
-    print("workers  elapsed [s]  runs/s  mean run wall_s [s]")
+    print("workers  runs done [s]  runs/s  with summary.png [s]  mean run wall_s [s]")
     for r in results:
-        print(f"{r['workers']:>7}  {r['elapsed_s']:>11.2f}  {r['runs_per_s']:>6.3f}  {r['mean_run_wall_s']:>19.2f}")
+        print(f"{r['workers']:>7}  {r['runs_s']:>13.2f}  {r['runs_per_s']:>6.3f}  {r['elapsed_s']:>20.2f}"
+              f"  {r['mean_run_wall_s']:>19.2f}")
     print(f"2 workers / 1 worker: {ratio:.2f}x runs/s")
     return 0
 

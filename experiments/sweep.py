@@ -553,9 +553,17 @@ def _bar(total: int, initial: int, enabled: bool):
     return tqdm(total=total, initial=initial, unit="run", disable=not enabled, dynamic_ncols=True)
 
 
+_ONE_THREAD_ENV = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMBA_NUM_THREADS")
+
+
 def local_executor(workers: int) -> cf.ProcessPoolExecutor:
     """A spawn-context pool of ``workers`` processes (one torch thread each)."""
     import multiprocessing
+
+    # one thread per worker for every native thread pool too (read when a worker imports numpy,
+    # torch or numba; spawned workers inherit this environment): runs are the parallelism
+    for var in _ONE_THREAD_ENV:
+        os.environ.setdefault(var, "1")
 
     return cf.ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn"),
                                   initializer=init_worker)
