@@ -57,14 +57,6 @@ def _only_run_dir(out: Path) -> Path:
     return run_dir
 
 
-def _no_success_claimed(out: Path) -> None:
-    """No run directory under ``out``, or none whose metrics.json says finished."""
-    if not out.exists():
-        return
-    for m in out.glob("*/metrics.json"):
-        assert json.loads(m.read_text())["status"] != "finished"
-
-
 # ---------------------------------------------------------------------------- bad input
 BAD_FILES = [
     ("unknown key, did-you-mean", "name: x\nsede: 3\n", "sede: unknown key; did you mean 'seed'"),
