@@ -8,8 +8,10 @@ Per call of :meth:`CerebellarController.step` (DESIGN.md, "The way a millisecond
 
 The delays are ring buffers of the encoder inputs (``delays.mf_delay_ms``,
 ``delays.io_delay_ms``, multiples of dt); before a buffer has filled it yields zero state / zero
-error. One seed becomes three independent streams (``numpy.random.SeedSequence.spawn``): the MF
-draws, the IO draws and the initial weights (a ``torch.Generator``).
+error. One seed becomes four independent streams (``numpy.random.SeedSequence(seed).spawn(4)``):
+the MF draws, the IO draws, the initial weights (a ``torch.Generator``) and the background
+membrane noise of PK and DCN (``params.noise``). ``spawn`` numbers its children, so the first
+three are the same as with ``spawn(3)`` before the noise existed.
 """
 
 from __future__ import annotations
@@ -65,7 +67,7 @@ class CerebellarController:
     dt_ms : float
         Network step [ms]; 1.0 or 0.5 in the experiments.
     seed : int
-        Seeds the MF and IO spike draws and the initial GR->PK weights.
+        Seeds the MF and IO spike draws, the initial GR->PK weights and the membrane noise.
 
     Notes
     -----
@@ -88,7 +90,7 @@ class CerebellarController:
             torch.set_num_threads(params.torch_threads)
         self.dt_ms = float(dt_ms)
         self.seed = seed
-        mf_seq, io_seq, w_seq = np.random.SeedSequence(seed).spawn(3)
+        mf_seq, io_seq, w_seq, noise_seq = np.random.SeedSequence(seed).spawn(4)
         generator = torch.Generator().manual_seed(int(w_seq.generate_state(1, dtype=np.uint64)[0] >> 1))
         self.parts = build_network(params, self.dt_ms, generator)
         self.network = self.parts.network
@@ -99,6 +101,13 @@ class CerebellarController:
         self._mf_delay = _Delay(_delay_steps(params.delays.mf_delay_ms, self.dt_ms, "mf_delay_ms"), 4)
         self._io_delay = _Delay(_delay_steps(params.delays.io_delay_ms, self.dt_ms, "io_delay_ms"), 1)
         self._engine = ENGINES[params.engine]
+        self.noise_rng = np.random.default_rng(noise_seq)  #: the PK/DCN membrane-noise stream
+        # per-step standard deviation [mV]: sigma per 1 ms step scaled by sqrt(dt / 1 ms), so the
+        # variance per ms (the diffusion) does not depend on dt
+        scale = math.sqrt(self.dt_ms / 1.0)
+        self._noise_on = params.noise.enabled
+        self._pk_sigma = params.noise.pk_sigma_mv * scale
+        self._dcn_sigma = params.noise.dcn_sigma_mv * scale
         self._state_in = np.zeros(4)
         self._error_in = np.zeros(1)
         self.command_pa = 0.0  #: last command returned by :meth:`step` [Pa]
@@ -170,7 +179,15 @@ class CerebellarController:
         e = self._io_delay.push(self._error_in)
         mf = self.mf_encoder.encode((x[0], x[1]), (x[2], x[3]))
         io = self.io_encoder.encode(e[0])
-        self._engine(self.parts, torch.from_numpy(mf).unsqueeze(0), torch.from_numpy(io).unsqueeze(0))
+        mf_t, io_t = torch.from_numpy(mf).unsqueeze(0), torch.from_numpy(io).unsqueeze(0)
+        if self._noise_on:
+            n_pk = self.params.sizes.pk
+            z = self.noise_rng.standard_normal(n_pk + self.params.sizes.dcn)
+            pk_noise = torch.from_numpy((z[:n_pk] * self._pk_sigma).astype(np.float32)).unsqueeze(0)
+            dcn_noise = torch.from_numpy((z[n_pk:] * self._dcn_sigma).astype(np.float32)).unsqueeze(0)
+            self._engine(self.parts, mf_t, io_t, pk_noise, dcn_noise)
+        else:
+            self._engine(self.parts, mf_t, io_t)
         parts = self.parts
         spikes = {
             "mf": mf,
@@ -189,7 +206,8 @@ class CerebellarController:
 
         Keys: ``gr_pk_weights`` (the learned weights), ``network`` (BindsNET ``state_dict``:
         all weights and neuron state), ``traces`` (the rule's, or None), ``decoder`` (filtered
-        rates), ``delays`` and ``rng`` (encoder generator states). Only tensors, numbers and
+        rates), ``delays`` and ``rng`` (generator states of the MF and IO encoders and of the
+        membrane noise). Only tensors, numbers and
         strings, so ``torch.load(..., weights_only=True)`` reads it.
         """
         rule = self.parts.rule
@@ -205,6 +223,7 @@ class CerebellarController:
             "rng": {
                 "mf": self.mf_encoder.rng.bit_generator.state,
                 "io": self.io_encoder.rng.bit_generator.state,
+                "noise": self.noise_rng.bit_generator.state,
             },
             "learning": self.learning,
         }
@@ -232,5 +251,7 @@ class CerebellarController:
         if "rng" in state:
             self.mf_encoder.rng.bit_generator.state = state["rng"]["mf"]
             self.io_encoder.rng.bit_generator.state = state["rng"]["io"]
+            if "noise" in state["rng"]:  # states saved before the noise existed have none
+                self.noise_rng.bit_generator.state = state["rng"]["noise"]
         if "learning" in state:
             self.network.train(bool(state["learning"]))

@@ -9,13 +9,18 @@ arguments, the static connections' ``NoOp`` rule updates (no weight decay, no cl
 Dale's rule), monitors (none) and ``normalize`` (no ``norm``). One ``Network.run`` step is:
 
 1. input to every layer from the previous step's spikes, ``Connection.compute(source.s)``,
-   summed per target in connection order (synchronous mode);
+   summed per target in connection order (synchronous mode), then the external input of that
+   layer added (``current_inputs[l] += inputs[l][t]``): here the background noise of PK and DCN;
 2. ``forward`` of every layer in the order they were added (MF and IO take the encoded spikes);
 3. ``Connection.update`` of every connection in order, which for GR->PK calls
    ``CerebellarSTDP.update`` when ``Network.learning`` is True.
 
 Both engines keep all state in the BindsNET objects (layers' ``v``, ``s``, ``refrac_count``,
 connections' ``w``, the rule's traces), so they can be swapped between steps.
+
+Both take optional background-noise voltages for PK and DCN (float32, shape ``[1, n]``, mV),
+added after the connection sums; ``None`` adds nothing (not even a zero), so a run without
+noise makes exactly the calls it made before noise existed.
 """
 
 from __future__ import annotations
@@ -27,20 +32,42 @@ from cerebellum_snn.network import CerebellarNetwork
 __all__ = ["step_network_run", "step_bindsnet", "ENGINES"]
 
 
-def step_network_run(cn: CerebellarNetwork, mf_spikes: torch.Tensor, io_spikes: torch.Tensor) -> None:
-    """One step through ``Network.run`` (spikes of shape ``[1, n]``, bool)."""
+def step_network_run(
+    cn: CerebellarNetwork,
+    mf_spikes: torch.Tensor,
+    io_spikes: torch.Tensor,
+    pk_noise: torch.Tensor | None = None,
+    dcn_noise: torch.Tensor | None = None,
+) -> None:
+    """One step through ``Network.run`` (spikes of shape ``[1, n]``, bool; noise ``[1, n]`` mV)."""
     net = cn.network
-    net.run(inputs={"mf": mf_spikes, "io": io_spikes}, time=net.dt)
+    inputs = {"mf": mf_spikes, "io": io_spikes}
+    if pk_noise is not None:
+        inputs["pk"] = pk_noise
+    if dcn_noise is not None:
+        inputs["dcn"] = dcn_noise
+    net.run(inputs=inputs, time=net.dt)
 
 
-def step_bindsnet(cn: CerebellarNetwork, mf_spikes: torch.Tensor, io_spikes: torch.Tensor) -> None:
+def step_bindsnet(
+    cn: CerebellarNetwork,
+    mf_spikes: torch.Tensor,
+    io_spikes: torch.Tensor,
+    pk_noise: torch.Tensor | None = None,
+    dcn_noise: torch.Tensor | None = None,
+) -> None:
     """One step with the same BindsNET calls as ``Network.run``, without its generic overhead."""
-    # 1. synchronous inputs, per target in connection order ((0 + a) + b == a + b exactly)
+    # 1. synchronous inputs, per target in connection order ((0 + a) + b == a + b exactly),
+    # then the external input, as Network.run adds ``inputs`` after the connection sums
     x_gr = cn.mf_gr.compute(cn.mf.s)
     x_pk = cn.gr_pk.compute(cn.gr.s)
     x_pk += cn.io_pk.compute(cn.io.s)
+    if pk_noise is not None:
+        x_pk += pk_noise
     x_dcn = cn.mf_dcn.compute(cn.mf.s)
     x_dcn += cn.pk_dcn.compute(cn.pk.s)
+    if dcn_noise is not None:
+        x_dcn += dcn_noise
     # 2. layers in the order they were added
     cn.mf.forward(x=mf_spikes)
     cn.io.forward(x=io_spikes)

@@ -34,6 +34,7 @@ __all__ = [
     "DecodingParams",
     "ConnectivityParams",
     "DelayParams",
+    "NoiseParams",
     "CerebellumParams",
 ]
 
@@ -330,8 +331,35 @@ class DelayParams:
 
 
 @dataclasses.dataclass(frozen=True)
+class NoiseParams:
+    """Background membrane noise of the Purkinje and nuclei cells (unmodelled synaptic input).
+
+    Each step, every PK and DCN cell gets an independent zero-mean Gaussian voltage added to its
+    input, of standard deviation ``sigma * sqrt(dt_ms / 1 ms)``, so the diffusion (variance per
+    ms) does not depend on dt. It stands for the background synaptic input the model leaves out
+    (molecular-layer interneurons, spontaneous inputs); without it all PK cells of a half see
+    the same GR spikes and fire in synchrony, which makes the decoded command noisy
+    (docs/cerebellum.md, "Background membrane noise"). Like any input, it is not added to a cell
+    while it is refractory. 0 switches it off for that population; both 0: no draw at all.
+    """
+
+    pk_sigma_mv: float = 2.0  #: standard deviation of the noise per 1 ms step, Purkinje cells [mV]
+    dcn_sigma_mv: float = 2.0  #: standard deviation of the noise per 1 ms step, DCN cells [mV]
+
+    def __post_init__(self) -> None:
+        problems: Problems = []
+        _check_non_negative(problems, self, ("pk_sigma_mv", "dcn_sigma_mv"), "mV")
+        _raise_if(problems)
+
+    @property
+    def enabled(self) -> bool:
+        """Whether any noise is drawn (either sigma > 0)."""
+        return self.pk_sigma_mv > 0 or self.dcn_sigma_mv > 0
+
+
+@dataclasses.dataclass(frozen=True)
 class CerebellumParams:
-    """The whole cerebellum: sizes, neurons, connectivity, learning, codes, delays, engine.
+    """The whole cerebellum: sizes, neurons, connectivity, learning, codes, delays, noise, engine.
 
     ``engine`` chooses how one step is simulated: ``"network_run"`` calls BindsNET's
     ``Network.run(inputs, time=dt)`` (the reference); ``"bindsnet"`` calls the same BindsNET
@@ -346,6 +374,10 @@ class CerebellumParams:
     encoding: EncodingParams = field(default_factory=EncodingParams)
     decoding: DecodingParams = field(default_factory=DecodingParams)
     delays: DelayParams = field(default_factory=DelayParams)
+    noise: NoiseParams = field(default_factory=NoiseParams)
+    #: GR->PK weights to start from instead of the seeded random ones: a path to a file the
+    #: experiment loads (``experiments/``, not this package); None: the seeded initial weights
+    init_weights: str | None = None
     engine: typing.Literal["network_run", "bindsnet"] = "bindsnet"
     #: torch intra-op threads set by the controller (process-wide, ``torch.set_num_threads``);
     #: every tensor here is tiny, so extra threads only add contention; 0 leaves torch's setting
@@ -357,6 +389,8 @@ class CerebellumParams:
             problems.append(("engine", f"must be 'network_run' or 'bindsnet', got {self.engine!r}"))
         if not (isinstance(self.torch_threads, int) and not isinstance(self.torch_threads, bool) and self.torch_threads >= 0):
             problems.append(("torch_threads", f"must be an integer >= 0 (0: leave torch's setting), got {self.torch_threads!r}"))
+        if not (self.init_weights is None or (isinstance(self.init_weights, str) and self.init_weights.strip())):
+            problems.append(("init_weights", f"must be None (seeded initial weights) or a non-empty path string, got {self.init_weights!r}"))
         n_a, n_v = self.encoding.gr_grid
         if n_a * n_v != self.sizes.gr:
             problems.append(("encoding.gr_grid", f"product must equal sizes.gr ({self.sizes.gr}), got {n_a} x {n_v} = {n_a * n_v}"))
