@@ -188,14 +188,9 @@ def load_init_weights(path: str | Path, shape: tuple[int, int]):
     return w
 
 
-def init_weights_path(cfg: Config) -> str | None:
-    """``cerebellum.init_weights`` (the field is being added to CerebellumParams by the lead)."""
-    return getattr(cfg.cerebellum, "init_weights", None)  # TODO: plain attribute once the field exists
-
-
 def check_init_weights(cfg: Config) -> list[tuple[str, str]]:
     """Problems of ``cerebellum.init_weights`` as ``(dotted key, message)``; imports torch only if set."""
-    path = init_weights_path(cfg)
+    path = cfg.cerebellum.init_weights
     if path is None or not uses_cerebellum(cfg):
         return []
     try:
@@ -231,9 +226,9 @@ def run_experiment(cfg: Config, run_dir: Path, config_path: str, progress: bool 
         # (sweeps, other users of the machine) from oversubscribing the cores
         torch.set_num_threads(1)
         cerebellum = CerebellarController(cfg.cerebellum, dt_ms=cfg.dt_ms, seed=cfg.seed)
-        if init_weights_path(cfg) is not None and not (resume and resume_file.exists()):
+        if cfg.cerebellum.init_weights is not None and not (resume and resume_file.exists()):
             # (a resumed run restores its weights from resume.pt: the source file is not needed)
-            w = load_init_weights(init_weights_path(cfg), tuple(cerebellum.gr_pk_weights.shape))
+            w = load_init_weights(cfg.cerebellum.init_weights, tuple(cerebellum.gr_pk_weights.shape))
             cerebellum.load_state_dict({"gr_pk_weights": w})
         weights["initial"] = cerebellum.state_dict()
 

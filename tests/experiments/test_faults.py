@@ -420,12 +420,6 @@ def test_load_init_weights_errors(tmp_path, make, expect):
     assert expect in str(err.value)
 
 
-needs_init_weights_field = pytest.mark.skipif(
-    not hasattr(__import__("cerebellum_snn.params", fromlist=["CerebellumParams"]).CerebellumParams(), "init_weights"),
-    reason="CerebellumParams has no init_weights field yet")
-
-
-@needs_init_weights_field
 def test_init_weights_from_another_run_and_a_shape_mismatch(short_cfg, tmp_path, capsys):
     first = tmp_path / "first"
     assert _run([short_cfg, "--out", first, "--set", "phases.1.trials=1"], capsys)[0] == 0
