@@ -81,7 +81,9 @@ def test_measured_weight_connects_measured_fibres():
 
 @pytest.mark.parametrize("dt_ms", [1.0, 0.5])
 def test_engines_give_identical_spikes_and_weights(dt_ms):
-    """engine 'bindsnet' == engine 'network_run' (Network.run) with learning on."""
+    """engine 'bindsnet' == engine 'network_run' (Network.run) with learning on and the default
+    membrane noise on in PK and DCN."""
+    assert CerebellumParams().noise.pk_sigma_mv > 0 and CerebellumParams().noise.dcn_sigma_mv > 0
     steps = int(2500 / dt_ms)
     out = {}
     for engine in ("network_run", "bindsnet"):
