@@ -106,8 +106,12 @@ class CerebellarController:
         # variance per ms (the diffusion) does not depend on dt
         scale = math.sqrt(self.dt_ms / 1.0)
         self._noise_on = params.noise.enabled
-        self._pk_sigma = params.noise.pk_sigma_mv * scale
-        self._dcn_sigma = params.noise.dcn_sigma_mv * scale
+        self._noise_sigma = np.concatenate(
+            [
+                np.full(params.sizes.pk, params.noise.pk_sigma_mv * scale),
+                np.full(params.sizes.dcn, params.noise.dcn_sigma_mv * scale),
+            ]
+        )
         self._state_in = np.zeros(4)
         self._error_in = np.zeros(1)
         self.command_pa = 0.0  #: last command returned by :meth:`step` [Pa]
@@ -181,11 +185,10 @@ class CerebellarController:
         io = self.io_encoder.encode(e[0])
         mf_t, io_t = torch.from_numpy(mf).unsqueeze(0), torch.from_numpy(io).unsqueeze(0)
         if self._noise_on:
-            n_pk = self.params.sizes.pk
-            z = self.noise_rng.standard_normal(n_pk + self.params.sizes.dcn)
-            pk_noise = torch.from_numpy((z[:n_pk] * self._pk_sigma).astype(np.float32)).unsqueeze(0)
-            dcn_noise = torch.from_numpy((z[n_pk:] * self._dcn_sigma).astype(np.float32)).unsqueeze(0)
-            self._engine(self.parts, mf_t, io_t, pk_noise, dcn_noise)
+            z = self.noise_rng.standard_normal(self._noise_sigma.size)
+            noise = torch.from_numpy((z * self._noise_sigma).astype(np.float32)).unsqueeze(0)
+            n_pk = self.params.sizes.pk  # PK first, then DCN; the engines only read these views
+            self._engine(self.parts, mf_t, io_t, noise[:, :n_pk], noise[:, n_pk:])
         else:
             self._engine(self.parts, mf_t, io_t)
         parts = self.parts
