@@ -3,6 +3,7 @@
 import concurrent.futures as cf
 import csv
 import json
+import math
 import os
 import signal
 import subprocess
@@ -147,8 +148,7 @@ def test_long_run_names_stay_short_and_distinct():
 def test_shipped_sweeps_validate(path):
     sweep = sweep_mod.load_sweep(path)
     assert sweep.base_path == BASE
-    assert len(sweep.runs) >= 2 * len(sweep.seeds)
-    # the seeds are the run's only difference within a grid point
+    assert len(sweep.runs) == len(sweep.seeds) * math.prod(len(a.points) for a in sweep.axes)
     assert len({r.name for r in sweep.runs}) == len(sweep.runs)
 
 
