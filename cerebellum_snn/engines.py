@@ -1,6 +1,8 @@
 """Ways to advance the cerebellar network by one BindsNET step.
 
 ``network_run`` is the reference: BindsNET's own ``Network.run(inputs, time=dt)``.
+``fused`` is one compiled (numba) step over the same objects' state: see
+:mod:`cerebellum_snn.fused`.
 
 ``bindsnet`` makes exactly the same BindsNET calls in the same order as ``Network.run`` does for
 this network (read from ``bindsnet/network/network.py``, 0.3.4), and leaves out only the work
@@ -29,7 +31,7 @@ import torch
 
 from cerebellum_snn.network import CerebellarNetwork
 
-__all__ = ["step_network_run", "step_bindsnet", "ENGINES"]
+__all__ = ["step_network_run", "step_bindsnet", "step_fused", "ENGINES"]
 
 
 def step_network_run(
@@ -79,4 +81,19 @@ def step_bindsnet(
         cn.gr_pk.update_rule.update()
 
 
-ENGINES = {"network_run": step_network_run, "bindsnet": step_bindsnet}
+def step_fused(
+    cn: CerebellarNetwork,
+    mf_spikes: torch.Tensor,
+    io_spikes: torch.Tensor,
+    pk_noise: torch.Tensor | None = None,
+    dcn_noise: torch.Tensor | None = None,
+) -> None:
+    """One step of the fused engine (:func:`cerebellum_snn.fused.step_fused`; imported on first
+    use, so the other engines never import numba)."""
+    from cerebellum_snn.fused import step_fused as fused
+
+    ENGINES["fused"] = fused
+    fused(cn, mf_spikes, io_spikes, pk_noise, dcn_noise)
+
+
+ENGINES = {"network_run": step_network_run, "bindsnet": step_bindsnet, "fused": step_fused}

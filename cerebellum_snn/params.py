@@ -5,7 +5,7 @@ can build it from a nested dict by its type hints. Units are in the field names 
 ``_mv``, ``_rad``, ``_pa``) or in a ``#: [unit]`` comment. Time is in milliseconds on the network
 side (BindsNET's convention); joint state in rad and rad/s.
 
-Where the numbers come from is written beside each field and collected in ``docs/cerebellum.md``.
+Where the numbers come from is written beside each field and collected in ``docs/model.md``, section 2.
 The paper (Zhang et al. 2021) gives the layer sizes, the neuron model (LIF) and the learning rule
 (Eqs. 1-3); everything else is a modelling choice taken from the EDLUT cerebellar controllers
 (Luque et al. 2011; Abadia et al. 2021) or derived (the drift balance, see
@@ -364,7 +364,9 @@ class CerebellumParams:
     ``engine`` chooses how one step is simulated: ``"network_run"`` calls BindsNET's
     ``Network.run(inputs, time=dt)`` (the reference); ``"bindsnet"`` calls the same BindsNET
     ``Nodes`` / ``Connection`` / rule methods in the order ``Network.run`` does, without its
-    per-step generic work. Both give identical spikes and weights (tested).
+    per-step generic work; ``"fused"`` does the same step as one compiled (numba) kernel in place
+    on the BindsNET tensors (``cerebellum_snn/fused.py``), the fastest. All three give identical
+    spikes and weights (tested).
     """
 
     sizes: SizeParams = field(default_factory=SizeParams)
@@ -378,15 +380,15 @@ class CerebellumParams:
     #: GR->PK weights to start from instead of the seeded random ones: a path to a file the
     #: experiment loads (``experiments/``, not this package); None: the seeded initial weights
     init_weights: str | None = None
-    engine: typing.Literal["network_run", "bindsnet"] = "bindsnet"
+    engine: typing.Literal["network_run", "bindsnet", "fused"] = "bindsnet"
     #: torch intra-op threads set by the controller (process-wide, ``torch.set_num_threads``);
     #: every tensor here is tiny, so extra threads only add contention; 0 leaves torch's setting
     torch_threads: int = 1
 
     def __post_init__(self) -> None:
         problems: Problems = []
-        if self.engine not in ("network_run", "bindsnet"):
-            problems.append(("engine", f"must be 'network_run' or 'bindsnet', got {self.engine!r}"))
+        if self.engine not in ("network_run", "bindsnet", "fused"):
+            problems.append(("engine", f"must be 'network_run', 'bindsnet' or 'fused', got {self.engine!r}"))
         if not (isinstance(self.torch_threads, int) and not isinstance(self.torch_threads, bool) and self.torch_threads >= 0):
             problems.append(("torch_threads", f"must be an integer >= 0 (0: leave torch's setting), got {self.torch_threads!r}"))
         if not (self.init_weights is None or (isinstance(self.init_weights, str) and self.init_weights.strip())):
