@@ -318,7 +318,7 @@ class DelayParams:
 
     MF 0 ms: the MF code the desired trajectory, which the controller generates itself. IO
     100 ms: the climbing-fibre delay of Luque et al. 2011 (EDLUT_BAXTER: 40 ms); in the closed
-    loop on the shipped sine it gave a better-phased command than 0 ms (docs/cerebellum.md).
+    loop on the shipped sine it gave a better-phased command than 0 ms (docs/model.md, section 2).
     """
 
     mf_delay_ms: float = 0.0  #: delay of the joint state reaching the MF encoder [ms]
@@ -339,7 +339,7 @@ class NoiseParams:
     ms) does not depend on dt. It stands for the background synaptic input the model leaves out
     (molecular-layer interneurons, spontaneous inputs); without it all PK cells of a half see
     the same GR spikes and fire in synchrony, which makes the decoded command noisy
-    (docs/cerebellum.md, "Background membrane noise"). Like any input, it is not added to a cell
+    (docs/model.md, section 2, "Background membrane noise"). Like any input, it is not added to a cell
     while it is refractory. 0 switches it off for that population; both 0: no draw at all.
     """
 
