@@ -59,112 +59,122 @@ __all__ = ["FusedStepper", "step_fused"]
 
 
 # ---------------------------------------------------------------------------------- the kernel
-@numba.njit(cache=True)
-def _lif(v, rc, s, x, consts, dt):
-    """``LIFNodes.forward`` in place (float32); ``consts`` rows: rest, decay, thresh, reset, refrac."""
-    zero = np.float32(0.0)
-    for i in range(v.shape[0]):
-        vi = (v[i] - consts[0, i]) * consts[1, i]
-        vi = vi + consts[0, i]
-        xi = x[i]
-        if rc[i] > zero:
-            xi = zero
-        rc[i] = rc[i] - dt
-        vi = vi + xi
-        if vi >= consts[2, i]:
-            rc[i] = consts[4, i]
-            v[i] = consts[3, i]
-            s[i] = True
-        else:
-            v[i] = vi
-            s[i] = False
+#: ``ints`` slots of the kernel
+_N_GR, _N_PK, _N_DCN, _LEARN, _CLEAN, _HAS_PK_NOISE, _HAS_DCN_NOISE, _DO_LTP, _DO_LTD, _CHANGED = range(10)
+#: ``scal`` slots of the kernel (float32)
+_DT, _D_SLOW, _D_FAST, _NU0, _NEG_NU1, _LO, _HI = range(7)
 
 
 @numba.njit(cache=True)
-def _kernel(
-    mf_now, io_now, io_prev, pk_prev,
-    x_gr, x_pk, x_dcn, w_io_pk, w_pk_dcn, pk_noise, dcn_noise, has_pk_noise, has_dcn_noise,
-    gr_v, gr_rc, gr_s, gr_c,
-    pk_v, pk_rc, pk_s, pk_c,
-    dcn_v, dcn_rc, dcn_s, dcn_c, dt,
-    learn, w, traces, decays, nu0, neg_nu1, do_ltp, do_ltd, lo, hi, clean,
-):
-    """One network step in place; returns 1 if the rule changed (and clamped) ``w``, else 0."""
+def _kernel(mf_now, io_now, io_prev, pk_noise, dcn_noise, F, S, X, C, M, scal, ints, w_io_pk, w_pk_dcn, w, traces):
+    """One network step in place.
+
+    ``F[0]``, ``F[1]``, ``S``, ``X``: voltages, refractory counters, spikes and inputs of GR, PK
+    and DCN, concatenated; ``C`` rows rest, decay, thresh, reset, refrac of the same cells;
+    ``M``: float copies of MF then GR spikes (written for the next step's dense products);
+    spikes and noise ``[1, n]``. Sets ``ints[_CHANGED]`` to 1 if the rule changed (and clamped)
+    ``w``, else 0.
+    """
     zero = np.float32(0.0)
     one = np.float32(1.0)
-    # 1. one-to-one inputs of the previous step's spikes, then the external noise
-    for j in range(x_pk.shape[0]):
-        xj = x_pk[j]
-        if io_prev[j]:
+    n_gr, n_pk, n_dcn = ints[_N_GR], ints[_N_PK], ints[_N_DCN]
+    o_pk, o_dcn = n_gr, n_gr + n_pk
+    n_lif = o_dcn + n_dcn
+    ints[_CHANGED] = 0
+    # 1. one-to-one inputs of the previous step's spikes (IO->PK, PK->DCN), then the noise
+    for j in range(n_pk):
+        xj = X[o_pk + j]
+        if io_prev[0, j]:
             xj = xj + w_io_pk[j, j]
-        if has_pk_noise:
-            xj = xj + pk_noise[j]
-        x_pk[j] = xj
-    for j in range(x_dcn.shape[0]):
-        xj = x_dcn[j]
-        if pk_prev[j]:
+        if ints[_HAS_PK_NOISE]:
+            xj = xj + pk_noise[0, j]
+        X[o_pk + j] = xj
+    for j in range(n_dcn):
+        xj = X[o_dcn + j]
+        if S[o_pk + j]:
             xj = xj + w_pk_dcn[j, j]
-        if has_dcn_noise:
-            xj = xj + dcn_noise[j]
-        x_dcn[j] = xj
-    # 2. layers (MF and IO are Input layers: the caller sets their spikes)
-    _lif(gr_v, gr_rc, gr_s, x_gr, gr_c, dt)
-    _lif(pk_v, pk_rc, pk_s, x_pk, pk_c, dt)
-    _lif(dcn_v, dcn_rc, dcn_s, x_dcn, dcn_c, dt)
-    if not learn:
-        return 0
-    # 3. CerebellarSTDP.update
-    n_gr, n_pk = w.shape
-    d_slow = decays[0]
-    d_fast = decays[1]
+        if ints[_HAS_DCN_NOISE]:
+            xj = xj + dcn_noise[0, j]
+        X[o_dcn + j] = xj
+    # 2. LIFNodes.forward of GR, PK, DCN (MF and IO are Input layers: the caller sets them)
+    dt = scal[_DT]
+    for i in range(n_lif):
+        vi = (F[0, i] - C[0, i]) * C[1, i]
+        vi = vi + C[0, i]
+        xi = X[i]
+        if F[1, i] > zero:
+            xi = zero
+        F[1, i] = F[1, i] - dt
+        vi = vi + xi
+        if vi >= C[2, i]:
+            F[1, i] = C[4, i]
+            F[0, i] = C[3, i]
+            S[i] = True
+        else:
+            F[0, i] = vi
+            S[i] = False
+    n_mf = mf_now.shape[1]
+    for i in range(n_mf):
+        M[i] = one if mf_now[0, i] else zero
+    for i in range(n_gr):
+        M[n_mf + i] = one if S[i] else zero
+    if not ints[_LEARN]:
+        return
+    # 3. CerebellarSTDP.update: decay, LTD (history before this step), traces += GR, LTP, clamp
+    d_slow = scal[_D_SLOW]
+    d_fast = scal[_D_FAST]
     for i in range(n_gr):
         traces[0, i] = traces[0, i] * d_slow
         traces[1, i] = traces[1, i] * d_fast
     io_any = False
     for j in range(n_pk):
-        if io_now[j]:
+        if io_now[0, j]:
             io_any = True
             break
     gr_any = False
     for i in range(n_gr):
-        if gr_s[i]:
+        if S[i]:
             gr_any = True
             break
-    ltd = do_ltd and io_any
-    ltp = do_ltp and gr_any
+    ltd = ints[_DO_LTD] != 0 and io_any
+    ltp = ints[_DO_LTP] != 0 and gr_any
     if ltd:
+        neg_nu1 = scal[_NEG_NU1]
         for i in range(n_gr):
             dw = neg_nu1 * (traces[0, i] - traces[1, i])
             for j in range(n_pk):
-                if io_now[j]:
+                if io_now[0, j]:
                     w[i, j] = w[i, j] + dw
     if gr_any:
         for i in range(n_gr):
-            if gr_s[i]:
+            if S[i]:
                 traces[0, i] = traces[0, i] + one
                 traces[1, i] = traces[1, i] + one
         if ltp:
+            nu0 = scal[_NU0]
             for i in range(n_gr):
-                if gr_s[i]:
+                if S[i]:
                     for j in range(n_pk):
                         w[i, j] = w[i, j] + nu0
     if not (ltd or ltp):
-        return 0
-    # clamp (min(max(w, lo), hi), as torch's clamp_): only what changed when the rest is clean
-    if clean:
+        return
+    # clamp as torch's clamp_ (min(max(w, lo), hi)); only what changed when the rest is clean
+    lo = scal[_LO]
+    hi = scal[_HI]
+    if ints[_CLEAN]:
         for i in range(n_gr):
-            if ltp and gr_s[i]:
+            if ltp and S[i]:
                 for j in range(n_pk):
                     w[i, j] = min(max(w[i, j], lo), hi)
             elif ltd:
                 for j in range(n_pk):
-                    if io_now[j]:
+                    if io_now[0, j]:
                         w[i, j] = min(max(w[i, j], lo), hi)
     else:
         for i in range(n_gr):
             for j in range(n_pk):
                 w[i, j] = min(max(w[i, j], lo), hi)
-    return 1
+    ints[_CHANGED] = 1
 
 
 # ---------------------------------------------------------------------------------- the plan
@@ -219,6 +229,13 @@ def _unsupported(cn: CerebellarNetwork) -> list[str]:
 class FusedStepper:
     """The fused step of one :class:`~cerebellum_snn.network.CerebellarNetwork`.
 
+    The voltages, refractory counters and spikes of GR, PK and DCN are moved into three arrays
+    owned by this object, and the layers' buffers (``v``, ``refrac_count``, ``s``) become views
+    of them: the layers still own their state (``state_dict``, ``reset_state_variables``,
+    monitors), and one kernel call with few arguments steps them all. A buffer that something
+    else replaced (``set_batch_size``, another engine's ``forward``) is taken back, values
+    included, at the next step.
+
     Parameters
     ----------
     cn : CerebellarNetwork
@@ -238,45 +255,72 @@ class FusedStepper:
         self.cn = cn
         rule = cn.gr_pk.update_rule
         rule.ensure_state()
-        self._consts = {name: _lif_consts(getattr(cn, name)) for name in ("gr", "pk", "dcn")}
-        self._dt = np.float32(cn.gr.dt.item())
-        self._decays = rule._decays.reshape(2).numpy().astype(np.float32)
-        self._nu0 = np.float32(rule.nu0)
-        self._neg_nu1 = np.float32(-rule.nu1)
-        self._do_ltp = bool(rule.nu0)
-        self._do_ltd = bool(rule.nu1)
+        self._lif = (cn.gr, cn.pk, cn.dcn)
+        sizes = [layer.n for layer in self._lif]
+        n_lif = sum(sizes)
+        self._slices = []
+        start = 0
+        for n in sizes:
+            self._slices.append(slice(start, start + n))
+            start += n
+        self._F = np.zeros((2, n_lif), dtype=np.float32)
+        self._S = np.zeros(n_lif, dtype=bool)
+        self._X = np.zeros(n_lif, dtype=np.float32)
+        self._S_t = torch.from_numpy(self._S)
+        self._C = np.concatenate([_lif_consts(layer) for layer in self._lif], axis=1)
+        self._own: list[tuple[torch.nn.Module, str, torch.Tensor]] = []
+        for layer, sl in zip(self._lif, self._slices):
+            for name, view in (("v", self._F[0, sl]), ("refrac_count", self._F[1, sl]), ("s", self._S[sl])):
+                self._own.append((layer, name, torch.from_numpy(view).view(1, -1)))
+        self._adopt()
+        # inputs of the dense products (float spikes of MF and GR) and their outputs, as torch
+        # views for torch.mm(out=)
+        n_mf, n_gr = cn.mf.n, cn.gr.n
+        self._M = np.zeros(n_mf + n_gr, dtype=np.float32)
+        self._mf_f = torch.from_numpy(self._M[:n_mf]).view(1, -1)
+        self._gr_f = torch.from_numpy(self._M[n_mf:]).view(1, -1)
+        self._x_t = [torch.from_numpy(self._X[sl]).view(1, -1) for sl in self._slices]
+        self._mm = [
+            (self._mf_f, cn.mf_gr, self._x_t[0]),
+            (self._gr_f, cn.gr_pk, self._x_t[1]),
+            (self._mf_f, cn.mf_dcn, self._x_t[2]),
+        ]
         lo, hi = rule._bounds
-        self._lo, self._hi = np.float32(lo), np.float32(hi)
-        n = {name: getattr(cn, name).n for name in ("mf", "io", "gr", "pk", "dcn")}
-        # float copies of the previous step's MF and GR spikes (the dense products' inputs) and
-        # the three input buffers, as tensors for torch.mm(out=) and as numpy views of them
-        self._mf_f = torch.zeros(1, n["mf"])
-        self._gr_f = torch.zeros(1, n["gr"])
-        self._x = {name: torch.zeros(1, n[name]) for name in ("gr", "pk", "dcn")}
-        self._x_np = {name: t.numpy()[0] for name, t in self._x.items()}
-        self._f_np = {name: getattr(self, f"_{name}_f").numpy()[0] for name in ("mf", "gr")}
-        self._empty = np.zeros(0, dtype=np.float32)
-        self._views: dict[tuple[int, str], tuple[torch.Tensor, np.ndarray]] = {}
-        self._clean_version = -1  # w._version at which every weight was last known in bounds
+        self._scal = np.array(
+            [cn.gr.dt.item(), *rule._decays.reshape(2).tolist(), rule.nu0, -rule.nu1, lo, hi], dtype=np.float32
+        )
+        # (float32 of the float64 values, as torch casts a Python scalar for a float32 tensor;
+        # the decays are already float32)
+        self._ints = np.zeros(10, dtype=np.int64)
+        self._ints[[_N_GR, _N_PK, _N_DCN]] = sizes
+        self._ints[_DO_LTP] = bool(rule.nu0)
+        self._ints[_DO_LTD] = bool(rule.nu1)
+        self._empty = np.zeros((1, 0), dtype=np.float32)
+        self._views: dict[int, tuple[torch.Tensor, np.ndarray]] = {}
+        self._clean_version = -1  #: w._version at which every weight was last known in bounds
+        # what the float spikes M were made from: MF's spike tensor and its version, and the
+        # version of the LIF spikes
+        self._mirror = (None, -1, -1)
+        self._io_last = (None, None)  #: the IO spike tensor given last step and its numpy view
 
-    def _np(self, module: torch.nn.Module, buffer: str, flat: bool = True) -> np.ndarray:
-        """Numpy view of ``module``'s tensor ``buffer`` (cached while it is the same tensor),
-        flattened from ``[1, n]`` to ``[n]`` when ``flat``."""
-        t = module._buffers[buffer] if buffer in module._buffers else getattr(module, buffer)
-        key = (id(module), buffer)
-        hit = self._views.get(key)
+    def _adopt(self) -> None:
+        """Point every LIF buffer at this engine's arrays again, keeping its current values."""
+        for layer, name, mine in self._own:
+            current = layer._buffers[name]
+            if current is not mine:
+                mine.copy_(current.view(1, -1))
+                layer._buffers[name] = mine
+
+    def _np(self, t: torch.Tensor) -> np.ndarray:
+        """Numpy view of ``t`` (a weight or the traces), cached while it is the same tensor."""
+        hit = self._views.get(id(t))
         if hit is not None and hit[0] is t:
             return hit[1]
         a = t.detach().numpy()
-        a = a.reshape(-1) if flat else a
-        self._views[key] = (t, a)
+        if len(self._views) > 16:  # tensors replaced often (repeated load_state_dict): forget
+            self._views.clear()
+        self._views[id(t)] = (t, a)
         return a
-
-    def _sync_float_spikes(self) -> None:
-        """Float copies of MF and GR spikes from the live ``s`` (after a reset, another engine
-        or a state load they may differ from the copies this engine wrote)."""
-        np.copyto(self._f_np["mf"], self._np(self.cn.mf, "s"))
-        np.copyto(self._f_np["gr"], self._np(self.cn.gr, "s"))
 
     def step(
         self,
@@ -287,52 +331,52 @@ class FusedStepper:
     ) -> None:
         """One step (spikes ``[1, n]`` bool tensors; noise ``[1, n]`` float32 mV or None)."""
         cn = self.cn
-        self._sync_float_spikes()
-        io_prev = self._np(cn.io, "s")
-        pk_prev = self._np(cn.pk, "s")
-        pk_s = pk_prev  # PK's spikes are overwritten in place after the kernel read them
-        x = self._x
+        for layer, name, mine in self._own:
+            if layer._buffers[name] is not mine:
+                self._adopt()
+                break
+        mf_prev = cn.mf._buffers["s"]
+        io_prev = cn.io._buffers["s"]
+        # the float spikes are still those the last step wrote unless MF's or GR's spikes were
+        # replaced or written since (reset_state_variables, load_state_dict, another engine)
+        m_t, m_v, s_v = self._mirror
+        if mf_prev is not m_t or mf_prev._version != m_v or self._S_t._version != s_v:
+            n_mf = cn.mf.n
+            np.copyto(self._M[:n_mf], mf_prev.numpy().reshape(-1))
+            np.copyto(self._M[n_mf:], self._S[self._slices[0]])
         # dense products, the same BLAS call as Connection.compute (s.float() @ w)
-        torch.mm(self._mf_f, cn.mf_gr.w, out=x["gr"])
-        torch.mm(self._gr_f, cn.gr_pk.w, out=x["pk"])
-        torch.mm(self._mf_f, cn.mf_dcn.w, out=x["dcn"])
-        mf_now = mf_spikes.numpy().reshape(-1)
-        io_now = io_spikes.numpy().reshape(-1)
-        learn = bool(cn.network.learning)
+        for src, conn, out in self._mm:
+            torch.mm(src, conn.w, out=out)
         rule = cn.gr_pk.update_rule
-        if learn and (rule.traces is None or rule.traces.shape[-1] != cn.gr.n):
-            rule.ensure_state()
+        learn = bool(cn.network.learning)
+        ints = self._ints
+        ints[_LEARN] = learn
+        if learn:
+            if rule.traces is None or rule.traces.shape[-1] != cn.gr.n:
+                rule.ensure_state()
+            traces = self._np(rule.traces)[:, 0, :]
+        else:
+            traces = self._empty.reshape(2, 0)
         w_t = cn.gr_pk.w
-        clean = w_t._version == self._clean_version
-        xn = self._x_np
-        c = self._consts
-        changed = _kernel(
-            mf_now, io_now, io_prev, pk_prev,
-            xn["gr"], xn["pk"], xn["dcn"], self._np(cn.io_pk, "w", flat=False), self._np(cn.pk_dcn, "w", flat=False),
-            self._empty if pk_noise is None else pk_noise.numpy().reshape(-1),
-            self._empty if dcn_noise is None else dcn_noise.numpy().reshape(-1),
-            pk_noise is not None, dcn_noise is not None,
-            self._np(cn.gr, "v"), self._np(cn.gr, "refrac_count"), self._np(cn.gr, "s"), c["gr"],
-            self._np(cn.pk, "v"), self._np(cn.pk, "refrac_count"), pk_s, c["pk"],
-            self._np(cn.dcn, "v"), self._np(cn.dcn, "refrac_count"), self._np(cn.dcn, "s"), c["dcn"],
-            self._dt,
-            learn, self._np(cn.gr_pk, "w", flat=False), self._traces(rule) if learn else self._empty.reshape(2, 0),
-            self._decays, self._nu0, self._neg_nu1, self._do_ltp, self._do_ltd, self._lo, self._hi, clean,
+        ints[_CLEAN] = w_t._version == self._clean_version
+        ints[_HAS_PK_NOISE] = pk_noise is not None
+        ints[_HAS_DCN_NOISE] = dcn_noise is not None
+        io_now = io_spikes.numpy()
+        io_last_t, io_last = self._io_last
+        _kernel(
+            mf_spikes.numpy(), io_now, io_last if io_prev is io_last_t else io_prev.numpy(),
+            self._empty if pk_noise is None else pk_noise.numpy(),
+            self._empty if dcn_noise is None else dcn_noise.numpy(),
+            self._F, self._S, self._X, self._C, self._M, self._scal, ints,
+            self._np(cn.io_pk.w), self._np(cn.pk_dcn.w), self._np(w_t), traces,
         )
-        if changed:
+        if ints[_CHANGED]:
             self._clean_version = w_t._version
         # Input.forward: the layer's spikes are the given tensor (Module.__setattr__ of a buffer)
         cn.mf._buffers["s"] = mf_spikes
         cn.io._buffers["s"] = io_spikes
-
-    def _traces(self, rule: CerebellarSTDP) -> np.ndarray:
-        t = rule.traces
-        hit = self._views.get((id(rule), "traces"))
-        if hit is not None and hit[0] is t:
-            return hit[1]
-        a = t.numpy()[:, 0, :]
-        self._views[(id(rule), "traces")] = (t, a)
-        return a
+        self._io_last = (io_spikes, io_now)
+        self._mirror = (mf_spikes, mf_spikes._version, self._S_t._version)
 
 
 def step_fused(

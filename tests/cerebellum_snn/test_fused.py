@@ -1,0 +1,172 @@
+"""Engine 'fused' against BindsNET's own Network.run: spikes, commands, weights, live state."""
+
+import dataclasses
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from cerebellum_snn.controller import CerebellarController
+from cerebellum_snn.fused import FusedStepper
+from cerebellum_snn.network import LAYER_NAMES, build_network
+from cerebellum_snn.params import CerebellumParams, LearningParams, NoiseParams
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def sine(n, dt_ms=1.0, amplitude=0.5, frequency_hz=0.5):
+    t = n * dt_ms / 1000.0
+    w = 2 * np.pi * frequency_hz
+    return amplitude * np.sin(w * t), amplitude * w * np.cos(w * t)
+
+
+def run(ctrl, steps, dt_ms=1.0, start=0):
+    """Steps with a slowly swinging teaching error; spikes per layer, commands."""
+    spikes = {k: [] for k in LAYER_NAMES}
+    u = []
+    for n in range(start, start + steps):
+        d = sine(n, dt_ms)
+        u.append(ctrl.step(d, d, np.sin(2 * np.pi * n * dt_ms / 700.0)))
+        for k in LAYER_NAMES:
+            spikes[k].append(ctrl.last_spikes[k].copy())
+    return {k: np.array(v) for k, v in spikes.items()}, np.array(u)
+
+
+def make(params, engine, dt_ms=1.0, seed=5):
+    return CerebellarController(dataclasses.replace(params, engine=engine), dt_ms=dt_ms, seed=seed)
+
+
+def assert_same(a, b, wa, wb):
+    (sa, ua), (sb, ub) = a, b
+    for k in LAYER_NAMES:
+        assert np.array_equal(sa[k], sb[k]), f"{k}: first different step {np.flatnonzero((sa[k] != sb[k]).any(1))[:1]}"
+    assert np.array_equal(ua, ub)
+    assert torch.allclose(wa, wb, rtol=1e-6, atol=0.0)
+
+
+def compare(params, steps, dt_ms=1.0):
+    out = {}
+    for engine in ("network_run", "fused"):
+        ctrl = make(params, engine, dt_ms)
+        out[engine] = (run(ctrl, steps, dt_ms), ctrl.gr_pk_weights.clone(), ctrl)
+    (a, wa, ca), (b, wb, cb) = out["network_run"], out["fused"]
+    assert_same(a, b, wa, wb)
+    assert a[0]["io"].sum() > 20 and a[0]["gr"].sum() > 100 and a[0]["pk"].sum() > 1000, "the run must spike"
+    return ca, cb
+
+
+def default_network() -> CerebellumParams:
+    """The cerebellum of the main job, configs/ff_pd.yaml (learning and noise on)."""
+    from experiments.config import load_config
+
+    return load_config(ROOT / "configs" / "ff_pd.yaml").cerebellum
+
+
+def test_fused_equals_network_run_over_a_10_s_trial():
+    """About 8 s of test time (both engines), so it stays in the default suite."""
+    p = default_network()
+    assert p.noise.enabled and p.learning.nu0 > 0 and p.learning.nu1 > 0
+    ca, cb = compare(p, 10_000)
+    assert torch.equal(ca.gr_pk_weights, cb.gr_pk_weights)
+    w0 = make(p, "network_run").gr_pk_weights
+    assert (ca.gr_pk_weights - w0).abs().max() > 0.01  # learning did happen
+
+
+@pytest.mark.parametrize("dt_ms", [1.0, 0.5])
+def test_fused_equals_network_run_over_2_s(dt_ms):
+    compare(CerebellumParams(), int(2000 / dt_ms), dt_ms)
+
+
+def test_fused_without_noise_and_with_saturating_weights():
+    """No noise (the None path); a large LTP rate drives weights into w_max, so the clamp
+    matters (partial clamp of changed rows and columns); then weights scaled out of bounds
+    through torch force the full clamp."""
+    p = CerebellumParams(
+        noise=NoiseParams(pk_sigma_mv=0.0, dcn_sigma_mv=0.0),
+        learning=LearningParams(nu0=0.2, nu1=0.05, drift_tolerance=100.0),
+    )
+    out = {}
+    for engine in ("network_run", "fused"):
+        ctrl = make(p, engine)
+        first = run(ctrl, 800)
+        ctrl.gr_pk_weights.mul_(3.0)  # out of [0, w_max]: the next changed step clamps all
+        second = run(ctrl, 400, start=800)
+        out[engine] = (first, second, ctrl.gr_pk_weights.clone())
+    (a1, a2, wa), (b1, b2, wb) = out["network_run"], out["fused"]
+    assert_same(a1, b1, wa, wb)
+    assert_same(a2, b2, wa, wb)
+    assert torch.equal(wa, wb)
+    assert (wa == p.learning.w_max).sum() > 100  # the clamp was reached
+
+
+def test_swapping_engines_reset_learning_switch_and_resume():
+    """fused -> bindsnet -> fused mid-trial, a reset, learning off and on again, and a
+    load_state_dict into a fresh fused controller all give what Network.run alone gives."""
+    p = CerebellumParams()
+
+    def script(engines):
+        ctrl = make(p, engines[0])
+        parts = []
+        for i, engine in enumerate(engines):
+            ctrl._engine = _engine(engine)
+            parts.append(run(ctrl, 300, start=300 * i))
+        ctrl.reset()
+        ctrl.learning = False
+        parts.append(run(ctrl, 300))
+        ctrl.learning = True
+        parts.append(run(ctrl, 300, start=300))
+        state = ctrl.state_dict()
+        fresh = make(p, engines[-1], seed=99)
+        fresh.load_state_dict(state)
+        parts.append(run(fresh, 300, start=600))
+        return parts, fresh.gr_pk_weights.clone(), fresh.state_dict()
+
+    ref, w_ref, st_ref = script(["network_run"] * 3)
+    got, w_got, st_got = script(["fused", "bindsnet", "fused"])
+    for a, b in zip(ref, got):
+        assert_same(a, b, w_ref, w_got)
+    assert torch.equal(w_ref, w_got)
+    for key, value in st_ref["network"].items():
+        assert torch.equal(value.float(), st_got["network"][key].float()), key
+    assert torch.equal(st_ref["traces"], st_got["traces"])
+
+
+def _engine(name):
+    from cerebellum_snn.engines import ENGINES
+
+    return ENGINES[name]
+
+
+def test_state_stays_in_the_bindsnet_objects():
+    """The layers' buffers are the engine's arrays: a write through BindsNET is seen by the
+    next step, and the engine's writes are seen by BindsNET (state_dict)."""
+    ctrl = make(CerebellumParams(), "fused")
+    run(ctrl, 50)
+    parts = ctrl.parts
+    stepper = parts.__dict__["_fused"]
+    for layer in (parts.gr, parts.pk, parts.dcn):
+        for name in ("v", "refrac_count", "s"):
+            assert layer._buffers[name].data_ptr() in {
+                t.data_ptr() for lyr, n, t in stepper._own if lyr is layer and n == name
+            }
+    state = ctrl.network.state_dict()
+    assert torch.equal(state["pk.v"], parts.pk.v)
+    assert not torch.equal(parts.pk.v, torch.full_like(parts.pk.v, -65.0))
+    parts.pk.v.fill_(-60.0)  # through torch, as a user or a monitor-free probe would
+    assert (stepper._F[0, stepper._slices[1]] == -60.0).all()
+
+
+def test_unsupported_network_is_refused():
+    cn = build_network(CerebellumParams(), 1.0, torch.Generator().manual_seed(0))
+    cn.io_pk.w[0, 1] = 1.0  # no longer one-to-one
+    with pytest.raises(ValueError, match="io_pk is not one-to-one"):
+        FusedStepper(cn)
+
+
+def test_engine_is_a_config_choice():
+    assert CerebellumParams(engine="fused").engine == "fused"
+    from cerebellum_snn.params import ParameterError
+
+    with pytest.raises(ParameterError, match="fused"):
+        CerebellumParams(engine="nest")
