@@ -1,0 +1,19 @@
+# The paper-faithful counterpart of ff_pd.yaml: only what Zhang et al. (2021) state (layer sizes,
+# LIF neurons, the GR->PK rule of Eqs. 1-3, a PD + SNN cascade on a sinusoid) plus the package's
+# literature defaults for every gap (docs/model.md), nothing tuned on this task: EDLUT's teaching
+# error Kp*e + Kv*de, EDLUT's 30 ms decoder average, no membrane noise (the paper mentions none).
+# The PD gains are the same tuned baseline as in ff_pd.yaml, so both compare against one PD.
+name: ff_pd_paper
+seed: 0
+dt_ms: 1.0
+trajectory: {kind: sine, amplitude_deg: 20.0, frequency_hz: 0.5, offset_deg: 0.0, duration_s: 4.0}
+pd: {kp: 2.5e+6, kd: 2.0e+4}
+teaching: {signal: error}
+cerebellum:
+  sizes: {mf: 80, gr: 100, pk: 160, io: 160, dcn: 160}
+  noise: {pk_sigma_mv: 0.0, dcn_sigma_mv: 0.0}
+phases:
+  - {name: pd_baseline, controller: pd,    learning: false, trials: 1}
+  - {name: train,       controller: pd+ff, learning: true,  trials: 40}
+  - {name: test_pd_ff,  controller: pd+ff, learning: false, trials: 1}
+  - {name: test_ff,     controller: ff,    learning: false, trials: 1}
