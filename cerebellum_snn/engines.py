@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import torch
 
+from cerebellum_snn.fused import step_fused
 from cerebellum_snn.network import CerebellarNetwork
 
 __all__ = ["step_network_run", "step_bindsnet", "step_fused", "ENGINES"]
@@ -79,21 +80,6 @@ def step_bindsnet(
     # 3. connection updates: only GR->PK has a rule that does anything
     if cn.network.learning:
         cn.gr_pk.update_rule.update()
-
-
-def step_fused(
-    cn: CerebellarNetwork,
-    mf_spikes: torch.Tensor,
-    io_spikes: torch.Tensor,
-    pk_noise: torch.Tensor | None = None,
-    dcn_noise: torch.Tensor | None = None,
-) -> None:
-    """One step of the fused engine (:func:`cerebellum_snn.fused.step_fused`; imported on first
-    use, so the other engines never import numba)."""
-    from cerebellum_snn.fused import step_fused as fused
-
-    ENGINES["fused"] = fused
-    fused(cn, mf_spikes, io_spikes, pk_noise, dcn_noise)
 
 
 ENGINES = {"network_run": step_network_run, "bindsnet": step_bindsnet, "fused": step_fused}

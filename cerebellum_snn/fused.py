@@ -60,13 +60,53 @@ __all__ = ["FusedStepper", "step_fused"]
 
 # ---------------------------------------------------------------------------------- the kernel
 #: ``ints`` slots of the kernel
-_N_GR, _N_PK, _N_DCN, _LEARN, _CLEAN, _HAS_PK_NOISE, _HAS_DCN_NOISE, _DO_LTP, _DO_LTD, _CHANGED = range(10)
+(_N_GR, _N_PK, _N_DCN, _LEARN, _CLEAN, _HAS_PK_NOISE, _HAS_DCN_NOISE, _DO_LTP, _DO_LTD, _CHANGED,
+ _N_MF, _DONE_MF_GR, _DONE_GR_PK, _DONE_MF_DCN) = range(14)
 #: ``scal`` slots of the kernel (float32)
 _DT, _D_SLOW, _D_FAST, _NU0, _NEG_NU1, _LO, _HI = range(7)
 
 
 @numba.njit(cache=True)
-def _kernel(mf_now, io_now, io_prev, pk_noise, dcn_noise, F, S, X, C, M, scal, ints, w_io_pk, w_pk_dcn, w, traces):
+def _rows_sum(src, w, out):
+    """``out = src @ w`` by adding the rows of the spiking sources (caller: at most 2 spike)."""
+    out[:] = 0.0
+    for i in range(src.shape[0]):
+        if src[i] != 0.0:
+            for j in range(out.shape[0]):
+                out[j] = out[j] + w[i, j]
+
+
+@numba.njit(cache=True)
+def _csr_sum(src, indptr, indices, data, out, count):
+    """``out = src @ w`` from the rows of ``w`` in CSR form; False (give up) as soon as a target
+    gets a third non-zero term (its float32 sum would then depend on the order)."""
+    out[:] = 0.0
+    count[:] = 0
+    for i in range(src.shape[0]):
+        if src[i] != 0.0:
+            for p in range(indptr[i], indptr[i + 1]):
+                j = indices[p]
+                count[j] += 1
+                if count[j] > 2:
+                    return False
+                out[j] = out[j] + data[p]
+    return True
+
+
+@numba.njit(cache=True)
+def _n_spiking(src, limit):
+    n = 0
+    for i in range(src.shape[0]):
+        if src[i] != 0.0:
+            n += 1
+            if n > limit:
+                break
+    return n
+
+
+@numba.njit(cache=True)
+def _kernel(mf_now, io_now, io_prev, pk_noise, dcn_noise, F, S, X, C, M, scal, ints, w_io_pk, w_pk_dcn, w, traces,
+            mg_indptr, mg_indices, mg_data, count, w_mf_dcn, io_idx):
     """One network step in place.
 
     ``F[0]``, ``F[1]``, ``S``, ``X``: voltages, refractory counters, spikes and inputs of GR, PK
@@ -81,6 +121,23 @@ def _kernel(mf_now, io_now, io_prev, pk_noise, dcn_noise, F, S, X, C, M, scal, i
     o_pk, o_dcn = n_gr, n_gr + n_pk
     n_lif = o_dcn + n_dcn
     ints[_CHANGED] = 0
+    # 0. the dense products (Connection.compute: s.float() @ w) not done yet (``_DONE_*``),
+    # where every sum has at most two non-zero terms, so that its float32 value is the same in
+    # any order, hence BLAS's; if one is left, return before any state changed: the caller
+    # does it with BLAS and calls again
+    n_mf = ints[_N_MF]
+    mf_f = M[:n_mf]
+    gr_f = M[n_mf:]
+    if not ints[_DONE_GR_PK] and _n_spiking(gr_f, 2) <= 2:
+        _rows_sum(gr_f, w, X[o_pk:o_dcn])
+        ints[_DONE_GR_PK] = 1
+    if not ints[_DONE_MF_DCN] and _n_spiking(mf_f, 2) <= 2:
+        _rows_sum(mf_f, w_mf_dcn, X[o_dcn:])
+        ints[_DONE_MF_DCN] = 1
+    if not ints[_DONE_MF_GR] and _csr_sum(mf_f, mg_indptr, mg_indices, mg_data, X[:o_pk], count):
+        ints[_DONE_MF_GR] = 1
+    if not (ints[_DONE_GR_PK] and ints[_DONE_MF_DCN] and ints[_DONE_MF_GR]):
+        return
     # 1. one-to-one inputs of the previous step's spikes (IO->PK, PK->DCN), then the noise
     for j in range(n_pk):
         xj = X[o_pk + j]
@@ -126,11 +183,12 @@ def _kernel(mf_now, io_now, io_prev, pk_noise, dcn_noise, F, S, X, C, M, scal, i
     for i in range(n_gr):
         traces[0, i] = traces[0, i] * d_slow
         traces[1, i] = traces[1, i] * d_fast
-    io_any = False
+    n_io = 0
     for j in range(n_pk):
         if io_now[0, j]:
-            io_any = True
-            break
+            io_idx[n_io] = j
+            n_io += 1
+    io_any = n_io > 0
     gr_any = False
     for i in range(n_gr):
         if S[i]:
@@ -142,9 +200,9 @@ def _kernel(mf_now, io_now, io_prev, pk_noise, dcn_noise, F, S, X, C, M, scal, i
         neg_nu1 = scal[_NEG_NU1]
         for i in range(n_gr):
             dw = neg_nu1 * (traces[0, i] - traces[1, i])
-            for j in range(n_pk):
-                if io_now[0, j]:
-                    w[i, j] = w[i, j] + dw
+            for q in range(n_io):
+                j = io_idx[q]
+                w[i, j] = w[i, j] + dw
     if gr_any:
         for i in range(n_gr):
             if S[i]:
@@ -167,9 +225,9 @@ def _kernel(mf_now, io_now, io_prev, pk_noise, dcn_noise, F, S, X, C, M, scal, i
                 for j in range(n_pk):
                     w[i, j] = min(max(w[i, j], lo), hi)
             elif ltd:
-                for j in range(n_pk):
-                    if io_now[0, j]:
-                        w[i, j] = min(max(w[i, j], lo), hi)
+                for q in range(n_io):
+                    j = io_idx[q]
+                    w[i, j] = min(max(w[i, j], lo), hi)
     else:
         for i in range(n_gr):
             for j in range(n_pk):
@@ -291,17 +349,32 @@ class FusedStepper:
         )
         # (float32 of the float64 values, as torch casts a Python scalar for a float32 tensor;
         # the decays are already float32)
-        self._ints = np.zeros(10, dtype=np.int64)
+        self._ints = np.zeros(14, dtype=np.int64)
         self._ints[[_N_GR, _N_PK, _N_DCN]] = sizes
         self._ints[_DO_LTP] = bool(rule.nu0)
         self._ints[_DO_LTD] = bool(rule.nu1)
+        self._ints[_N_MF] = n_mf
         self._empty = np.zeros((1, 0), dtype=np.float32)
+        self._count = np.zeros(n_gr, dtype=np.int64)
+        self._io_idx = np.zeros(cn.pk.n, dtype=np.int64)
+        self._csr_w: torch.Tensor | None = None
+        self._csr_version = -1
+        self._build_csr(cn.mf_gr.w)
         self._views: dict[int, tuple[torch.Tensor, np.ndarray]] = {}
         self._clean_version = -1  #: w._version at which every weight was last known in bounds
         # what the float spikes M were made from: MF's spike tensor and its version, and the
         # version of the LIF spikes
         self._mirror = (None, -1, -1)
         self._io_last = (None, None)  #: the IO spike tensor given last step and its numpy view
+
+    def _build_csr(self, w: torch.Tensor) -> None:
+        """MF->GR's non-zero weights row by row (CSR), remade whenever ``w`` is written."""
+        a = w.detach().numpy()
+        rows, cols = np.nonzero(a)
+        indptr = np.zeros(a.shape[0] + 1, dtype=np.int64)
+        np.cumsum(np.bincount(rows, minlength=a.shape[0]), out=indptr[1:])
+        self._csr = (indptr, cols.astype(np.int64), a[rows, cols].astype(np.float32))
+        self._csr_w, self._csr_version = w, w._version
 
     def _adopt(self) -> None:
         """Point every LIF buffer at this engine's arrays again, keeping its current values."""
@@ -344,9 +417,9 @@ class FusedStepper:
             n_mf = cn.mf.n
             np.copyto(self._M[:n_mf], mf_prev.numpy().reshape(-1))
             np.copyto(self._M[n_mf:], self._S[self._slices[0]])
-        # dense products, the same BLAS call as Connection.compute (s.float() @ w)
-        for src, conn, out in self._mm:
-            torch.mm(src, conn.w, out=out)
+        mg = cn.mf_gr.w
+        if mg._version != self._csr_version or mg is not self._csr_w:
+            self._build_csr(mg)
         rule = cn.gr_pk.update_rule
         learn = bool(cn.network.learning)
         ints = self._ints
@@ -363,13 +436,31 @@ class FusedStepper:
         ints[_HAS_DCN_NOISE] = dcn_noise is not None
         io_now = io_spikes.numpy()
         io_last_t, io_last = self._io_last
-        _kernel(
+        args = (
             mf_spikes.numpy(), io_now, io_last if io_prev is io_last_t else io_prev.numpy(),
             self._empty if pk_noise is None else pk_noise.numpy(),
             self._empty if dcn_noise is None else dcn_noise.numpy(),
             self._F, self._S, self._X, self._C, self._M, self._scal, ints,
             self._np(cn.io_pk.w), self._np(cn.pk_dcn.w), self._np(w_t), traces,
+            self._csr[0], self._csr[1], self._csr[2], self._count, self._np(cn.mf_dcn.w), self._io_idx,
         )
+        # a product whose source had more than two spikes: the same BLAS call as
+        # Connection.compute now (float32 sums of three or more terms depend on their order);
+        # the kernel does the others, or returns early asking for MF->GR's
+        n_mf = self._ints[_N_MF]
+        M = self._M
+        ints[_DONE_MF_GR] = 0
+        ints[_DONE_GR_PK] = np.count_nonzero(M[n_mf:]) > 2
+        ints[_DONE_MF_DCN] = np.count_nonzero(M[:n_mf]) > 2
+        for slot, (src, conn, out) in zip((_DONE_GR_PK, _DONE_MF_DCN), self._mm[1:]):
+            if ints[slot]:
+                torch.mm(src, conn.w, out=out)
+        _kernel(*args)
+        if not ints[_DONE_MF_GR]:
+            src, conn, out = self._mm[0]
+            torch.mm(src, conn.w, out=out)
+            ints[_DONE_MF_GR] = 1
+            _kernel(*args)
         if ints[_CHANGED]:
             self._clean_version = w_t._version
         # Input.forward: the layer's spikes are the given tensor (Module.__setattr__ of a buffer)

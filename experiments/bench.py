@@ -1,0 +1,391 @@
+"""Closed-loop speed: ``python -m experiments.bench [--json] [--repeats N] [--quick]``.
+
+For the main job's network (``configs/ff_pd.yaml``: its training phase, PD + SNN feed-forward,
+learning on, membrane noise on), in one process on one thread (``torch.set_num_threads(1)``,
+``NUMBA_NUM_THREADS=1``), it measures:
+
+- the full closed loop (:func:`experiments.loop.run_trial` as it is: trajectory, PD, teaching
+  signal, delays, encoders, noise, network, learning, decoder, plant, logging) with each engine
+  (``fused``, ``bindsnet``, ``network_run``): wall time per step, median over ``--repeats``
+  trials run in turn (engines interleaved, so drifting load hits them alike). ``realtime_factor``
+  is simulated time over wall time with the fastest engine; ``speedup_vs_network_run`` is the
+  same loop on plain ``Network.run(inputs, time=dt)`` over it, measured in the same process.
+- the cost of each part per engine (``per_step_us``), by replaying the inputs the cerebellum
+  and the plant received in a recorded trial: ``encoders`` (delay lines, MF and IO encoders),
+  ``noise`` (the membrane-noise draw), ``network_step`` (the engine with learning off),
+  ``learning_rule`` (learning on minus off), ``decoder``, ``controller_other`` (the rest of
+  ``CerebellarController.step``), ``plant`` (``PamArm.tick`` and the PD command), ``logging``
+  (the loop's per-step writes of its series and raster), ``loop_other`` (the rest of the loop:
+  trajectory, teaching signal, checks) and ``closed_loop`` (the measured total).
+- ``network_run_reference_us_per_step``: the network alone stepped by a plain ``Network.run``
+  loop (the in-process reference), and the same for the other engines.
+- ``scaling_us_per_step``: the closed loop with the fastest engine for GR = 100, 1000, 10000
+  (``sizes.gr`` with ``encoding.gr_grid`` 10 x 10, 25 x 40, 100 x 100 and ``sizes.mf`` 80, 160,
+  400 so that each grid dimension is <= mf / 4), and ``scaling_network_us_per_step``, the
+  network step with learning alone.
+
+Absolute times drift on a shared machine; ratios measured in one process drift less. The
+machine (CPU model, cores) and its load average before and after are part of the output. A
+benchmark, not a test: it asserts nothing.
+"""
+
+from __future__ import annotations
+
+import os
+
+os.environ.setdefault("NUMBA_NUM_THREADS", "1")  # before numba is imported
+
+import argparse
+import dataclasses
+import json
+import math
+import platform
+import statistics
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ENGINES = ("fused", "bindsnet", "network_run")
+SCALING = {100: ((10, 10), 80), 1000: ((25, 40), 160), 10000: ((100, 100), 400)}
+PARTS = ("encoders", "noise", "network_step", "learning_rule", "decoder", "controller_other",
+         "plant", "logging", "loop_other", "closed_loop")
+
+
+def _config_path() -> Path:
+    here = Path(__file__).resolve().parents[1] / "configs" / "ff_pd.yaml"
+    return here if here.exists() else Path("configs/ff_pd.yaml").resolve()
+
+
+def machine() -> dict:
+    """CPU model, cores, load average and library versions."""
+    model = platform.processor() or "unknown"
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                model = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    import numba
+    import torch
+
+    return {
+        "cpu": model,
+        "nproc": os.cpu_count(),
+        "loadavg": list(os.getloadavg()),
+        "python": platform.python_version(),
+        "torch": torch.__version__,
+        "numba": numba.__version__,
+        "torch_threads": torch.get_num_threads(),
+        "numba_threads": numba.config.NUMBA_NUM_THREADS,
+    }
+
+
+def _median(values: list[float]) -> float:
+    return float(statistics.median(values))
+
+
+# ------------------------------------------------------------------------------ the closed loop
+class _Loop:
+    """One engine's closed loop: arm, PD and cerebellum built once, trials timed."""
+
+    def __init__(self, cfg, engine: str) -> None:
+        from cerebellum_snn.controller import CerebellarController
+        from plant import PamArm, PDController
+
+        self.cfg = dataclasses.replace(cfg, cerebellum=dataclasses.replace(cfg.cerebellum, engine=engine))
+        self.phase = next(p for p in cfg.phases if p.controller == "pd+ff" and p.learning)
+        self.arm = PamArm(self.cfg.plant, dt_s=self.cfg.dt_s)
+        self.pd = PDController(self.cfg.pd, dt_s=self.cfg.dt_s)
+        self.cerebellum = CerebellarController(self.cfg.cerebellum, dt_ms=self.cfg.dt_ms, seed=self.cfg.seed)
+
+    def trial_us_per_step(self) -> float:
+        from experiments.loop import run_trial
+
+        t0 = time.perf_counter()
+        run_trial(self.cfg, self.phase, self.arm, self.pd, self.cerebellum)
+        return (time.perf_counter() - t0) / self.cfg.steps_per_trial * 1e6
+
+    def record(self) -> dict:
+        """Run one trial recording what the cerebellum and the plant were given."""
+        from experiments.loop import run_trial
+
+        inputs, commands = [], []
+        ctrl_step, tick = self.cerebellum.step, self.arm.tick
+
+        def step(desired, measured, teaching):
+            inputs.append((desired, measured, teaching))
+            return ctrl_step(desired, measured, teaching)
+
+        def plant_tick(u):
+            commands.append(u)
+            return tick(u)
+
+        self.cerebellum.step, self.arm.tick = step, plant_tick
+        try:
+            result = run_trial(self.cfg, self.phase, self.arm, self.pd, self.cerebellum)
+        finally:
+            del self.cerebellum.step, self.arm.tick  # back to the class's methods
+        return {"inputs": inputs, "commands": commands, "series": result.series}
+
+
+def _closed_loop(cfg, engines, repeats: int) -> dict[str, list[float]]:
+    loops = {e: _Loop(cfg, e) for e in engines}
+    for loop in loops.values():  # warm-up: numba compilation or cache load, first-touch costs
+        loop.trial_us_per_step()
+    times = {e: [] for e in engines}
+    for _ in range(repeats):
+        for e in engines:
+            times[e].append(loops[e].trial_us_per_step())
+    return times
+
+
+# ------------------------------------------------------------------------------ the parts
+def _time_parts(cfg, engine: str, rec: dict, learning: bool) -> dict[str, float]:
+    """Replay the recorded cerebellar inputs through the steps of ``CerebellarController.step``,
+    timing each (microseconds per step, totals over the trial)."""
+    import torch
+
+    from cerebellum_snn.controller import CerebellarController
+
+    ctrl = CerebellarController(dataclasses.replace(cfg.cerebellum, engine=engine), dt_ms=cfg.dt_ms, seed=cfg.seed)
+    ctrl.learning = learning
+    engine_fn = ctrl._engine
+    n_pk = cfg.cerebellum.sizes.pk
+    sigma = ctrl._noise_sigma
+    parts = ctrl.parts
+    clock = time.perf_counter
+    t_enc = t_noise = t_net = t_dec = 0.0
+    s = np.zeros(4)
+    err = np.zeros(1)
+    for desired, measured, teaching in rec["inputs"]:
+        t0 = clock()
+        s[0], s[1] = desired
+        s[2], s[3] = measured
+        err[0] = teaching
+        x = ctrl._mf_delay.push(s)
+        e = ctrl._io_delay.push(err)
+        mf = ctrl.mf_encoder.encode((x[0], x[1]), (x[2], x[3]))
+        io = ctrl.io_encoder.encode(e[0])
+        mf_t, io_t = torch.from_numpy(mf).unsqueeze(0), torch.from_numpy(io).unsqueeze(0)
+        t1 = clock()
+        z = ctrl.noise_rng.standard_normal(sigma.size)
+        noise = torch.from_numpy((z * sigma).astype(np.float32)).unsqueeze(0)
+        pk_noise, dcn_noise = noise[:, :n_pk], noise[:, n_pk:]
+        t2 = clock()
+        engine_fn(parts, mf_t, io_t, pk_noise, dcn_noise)
+        t3 = clock()
+        ctrl.decoder.decode(parts.dcn.s[0].numpy())
+        t4 = clock()
+        t_enc += t1 - t0
+        t_noise += t2 - t1
+        t_net += t3 - t2
+        t_dec += t4 - t3
+    n = len(rec["inputs"])
+    # the whole controller step on the same inputs
+    ctrl.reset()
+    step = ctrl.step
+    t0 = clock()
+    for desired, measured, teaching in rec["inputs"]:
+        step(desired, measured, teaching)
+    t_step = clock() - t0
+    us = 1e6 / n
+    return {"encoders": t_enc * us, "noise": t_noise * us, "network": t_net * us, "decoder": t_dec * us,
+            "controller_step": t_step * us}
+
+
+def _time_plant_and_logging(cfg, rec: dict) -> dict[str, float]:
+    """The plant tick plus PD command on the recorded commands, and the loop's logging writes."""
+    from plant import PamArm, PDController
+
+    arm = PamArm(cfg.plant, dt_s=cfg.dt_s)
+    pd = PDController(cfg.pd, dt_s=cfg.dt_s)
+    arm.reset(angle_rad=math.radians(cfg.trajectory.offset_deg))
+    pd.reset()
+    desired = [i[0][0] for i in rec["inputs"]]
+    commands = rec["commands"]
+    n = len(commands)
+    clock = time.perf_counter
+    tick, command = arm.tick, pd.command
+    t0 = clock()
+    for k in range(n):
+        command(desired[k], arm.angle_rad)
+        tick(commands[k])
+    t_plant = clock() - t0
+    # logging: exactly the loop's per-step writes (series columns, pressures, set points, raster)
+    out = np.zeros((11, n))
+    raster_steps = min(n, round(cfg.recording.raster_window_s / cfg.dt_s))
+    spikes = {name: np.zeros(size, dtype=bool) for name, size in (
+        ("mf", cfg.cerebellum.sizes.mf), ("io", cfg.cerebellum.sizes.io), ("gr", cfg.cerebellum.sizes.gr),
+        ("pk", cfg.cerebellum.sizes.pk), ("dcn", cfg.cerebellum.sizes.dcn))}
+    raster = {name: np.zeros((raster_steps, len(v)), dtype=bool) for name, v in spikes.items()}
+    deg = 180.0 / math.pi
+    t0 = clock()
+    for k in range(n):
+        if k < raster_steps:
+            for name, sp in spikes.items():
+                raster[name][k] = sp
+        p1, p2 = arm.pressures_gauge_pa
+        col = out[:, k]
+        col[0] = k * 1e-3
+        col[1] = 0.1 * deg
+        col[2] = 0.1 * deg
+        col[3] = 0.1 * deg
+        col[4] = 1.0 * 1e-3
+        col[5] = 1.0 * 1e-3
+        col[6] = p1 * 1e-3
+        col[7] = p2 * 1e-3
+        col[10] = 0.5
+        s1, s2 = arm.setpoints_gauge_pa
+        col[8] = s1 * 1e-3
+        col[9] = s2 * 1e-3
+    t_log = clock() - t0
+    return {"plant": t_plant / n * 1e6, "logging": t_log / n * 1e6}
+
+
+def _parts(cfg, engines, rec: dict, loop_us: dict[str, float], repeats: int) -> dict[str, dict[str, float]]:
+    runs = {(e, learn): [] for e in engines for learn in (True, False)}
+    shared = []
+    for _ in range(repeats):
+        for e in engines:
+            for learn in (True, False):
+                runs[e, learn].append(_time_parts(cfg, e, rec, learn))
+        shared.append(_time_plant_and_logging(cfg, rec))
+    plant = _median([s["plant"] for s in shared])
+    logging = _median([s["logging"] for s in shared])
+    out = {}
+    for e in engines:
+        on = {k: _median([r[k] for r in runs[e, True]]) for k in runs[e, True][0]}
+        off_net = _median([r["network"] for r in runs[e, False]])
+        known = on["encoders"] + on["noise"] + on["network"] + on["decoder"]
+        out[e] = {
+            "encoders": on["encoders"],
+            "noise": on["noise"],
+            "network_step": off_net,
+            "learning_rule": on["network"] - off_net,
+            "decoder": on["decoder"],
+            "controller_other": on["controller_step"] - known,
+            "plant": plant,
+            "logging": logging,
+            "loop_other": loop_us[e] - on["controller_step"] - plant - logging,
+            "closed_loop": loop_us[e],
+        }
+    return out
+
+
+# ------------------------------------------------------------------------------ scaling
+def _sized(cfg, gr: int):
+    grid, mf = SCALING[gr]
+    cb = cfg.cerebellum
+    cb = dataclasses.replace(
+        cb,
+        engine="fused",
+        sizes=dataclasses.replace(cb.sizes, gr=gr, mf=mf),
+        encoding=dataclasses.replace(cb.encoding, gr_grid=grid),
+    )
+    return dataclasses.replace(cfg, cerebellum=cb)
+
+
+def _scaling(cfg, repeats: int, steps: int) -> tuple[dict[str, float], dict[str, float]]:
+    loop_us, net_us = {}, {}
+    for gr in SCALING:
+        c = _sized(cfg, gr)
+        c = dataclasses.replace(c, trajectory=dataclasses.replace(c.trajectory, duration_s=steps * c.dt_s))
+        loop = _Loop(c, "fused")
+        loop.trial_us_per_step()
+        loop_us[str(gr)] = _median([loop.trial_us_per_step() for _ in range(repeats)])
+        rec = loop.record()
+        net_us[str(gr)] = _median([_time_parts(c, "fused", rec, True)["network"] for _ in range(repeats)])
+    return loop_us, net_us
+
+
+# ------------------------------------------------------------------------------ main
+def run_bench(repeats: int = 5, quick: bool = False) -> dict:
+    """Everything above, as the JSON object the command prints."""
+    import torch
+
+    torch.set_num_threads(1)
+    from experiments.config import load_config
+
+    cfg = load_config(_config_path())
+    if quick:  # a smoke run: short trials, one repeat
+        cfg = dataclasses.replace(cfg, trajectory=dataclasses.replace(cfg.trajectory, duration_s=0.2))
+        repeats = 1
+    before = machine()
+    started = time.perf_counter()
+    loop_runs = _closed_loop(cfg, ENGINES, repeats)
+    loop_us = {e: _median(v) for e, v in loop_runs.items()}
+    fastest = min(loop_us, key=loop_us.get)
+    rec = _Loop(cfg, fastest).record()
+    parts = _parts(cfg, ENGINES, rec, loop_us, repeats)
+    scaling_steps = 50 if quick else 1000
+    scaling_loop, scaling_net = _scaling(cfg, 1 if quick else max(3, repeats // 2), scaling_steps)
+    after = machine()
+    network_only = {e: parts[e]["network_step"] + parts[e]["learning_rule"] for e in ENGINES}
+    return {
+        "realtime_factor": cfg.dt_s * 1e6 / loop_us[fastest],
+        "speedup_vs_network_run": loop_us["network_run"] / loop_us[fastest],
+        "fastest_engine": fastest,
+        "closed_loop_us_per_step": loop_us,
+        "closed_loop_runs_us_per_step": loop_runs,
+        "per_step_us": parts,
+        "network_run_reference_us_per_step": network_only["network_run"],
+        "network_us_per_step": network_only,
+        "network_speedup_vs_network_run": network_only["network_run"] / network_only[fastest],
+        "scaling_us_per_step": scaling_loop,
+        "scaling_network_us_per_step": scaling_net,
+        "scaling_ratio_10000_over_100": scaling_loop["10000"] / scaling_loop["100"],
+        "scaling_network_ratio_10000_over_100": scaling_net["10000"] / scaling_net["100"],
+        "config": str(_config_path()),
+        "steps_per_trial": cfg.steps_per_trial,
+        "scaling_steps_per_trial": scaling_steps,
+        "repeats": repeats,
+        "quick": quick,
+        "machine": {**before, "loadavg_after": after["loadavg"]},
+        "wall_s": time.perf_counter() - started,
+    }
+
+
+def _print(result: dict) -> None:
+    m = result["machine"]
+    print(f"machine: {m['cpu']}, {m['nproc']} cores, load average {m['loadavg'][0]:.2f} before, "
+          f"{m['loadavg_after'][0]:.2f} after; torch {m['torch']}, numba {m['numba']}, 1 thread")
+    print(f"config: {result['config']} (training phase, learning on), {result['steps_per_trial']} steps "
+          f"a trial, median of {result['repeats']}")
+    print(f"realtime_factor {result['realtime_factor']:.2f} (engine {result['fastest_engine']}), "
+          f"speedup_vs_network_run {result['speedup_vs_network_run']:.2f}")
+    print("\nper step [us]      " + "".join(f"{e:>13}" for e in ENGINES))
+    for part in PARTS:
+        print(f"{part:<19}" + "".join(f"{result['per_step_us'][e][part]:13.1f}" for e in ENGINES))
+    print(f"{'network alone':<19}" + "".join(f"{result['network_us_per_step'][e]:13.1f}" for e in ENGINES)
+          + "   (network_run: the plain Network.run reference)")
+    print("\nscaling (fused) [us/step]   closed loop   network step")
+    for gr in result["scaling_us_per_step"]:
+        print(f"  GR = {gr:>6}            {result['scaling_us_per_step'][gr]:10.1f}   "
+              f"{result['scaling_network_us_per_step'][gr]:12.1f}")
+    print(f"  10000 / 100:             {result['scaling_ratio_10000_over_100']:10.2f}   "
+          f"{result['scaling_network_ratio_10000_over_100']:12.2f}")
+    print(f"\n({result['wall_s']:.0f} s)")
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--json", action="store_true", help="print one JSON object")
+    parser.add_argument("--repeats", type=int, default=5, help="timed trials per engine (default 5)")
+    parser.add_argument("--quick", action="store_true", help="smoke run: 0.2 s trials, one repeat")
+    args = parser.parse_args(argv)
+    if args.repeats < 1:
+        parser.error("--repeats must be >= 1")
+    result = run_bench(repeats=args.repeats, quick=args.quick)
+    if args.json:
+        json.dump(result, sys.stdout, indent=1)
+        sys.stdout.write("\n")
+    else:
+        _print(result)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
