@@ -105,60 +105,14 @@ def _n_spiking(src, limit):
 
 
 @numba.njit(cache=True)
-def _kernel(mf_now, io_now, io_prev, pk_noise, dcn_noise, F, S, X, C, M, scal, ints, w_io_pk, w_pk_dcn, w, traces,
-            mg_indptr, mg_indices, mg_data, count, w_mf_dcn, io_idx):
-    """One network step in place.
-
-    ``F[0]``, ``F[1]``, ``S``, ``X``: voltages, refractory counters, spikes and inputs of GR, PK
-    and DCN, concatenated; ``C`` rows rest, decay, thresh, reset, refrac of the same cells;
-    ``M``: float copies of MF then GR spikes (written for the next step's dense products);
-    spikes and noise ``[1, n]``. Sets ``ints[_CHANGED]`` to 1 if the rule changed (and clamped)
-    ``w``, else 0.
-    """
+def _lif(F, S, C, start, x, dt):
+    """``LIFNodes.forward`` in place for the cells ``start ... start + len(x)`` of F, S, C."""
     zero = np.float32(0.0)
-    one = np.float32(1.0)
-    n_gr, n_pk, n_dcn = ints[_N_GR], ints[_N_PK], ints[_N_DCN]
-    o_pk, o_dcn = n_gr, n_gr + n_pk
-    n_lif = o_dcn + n_dcn
-    ints[_CHANGED] = 0
-    # 0. the dense products (Connection.compute: s.float() @ w) not done yet (``_DONE_*``),
-    # where every sum has at most two non-zero terms, so that its float32 value is the same in
-    # any order, hence BLAS's; if one is left, return before any state changed: the caller
-    # does it with BLAS and calls again
-    n_mf = ints[_N_MF]
-    mf_f = M[:n_mf]
-    gr_f = M[n_mf:]
-    if not ints[_DONE_GR_PK] and _n_spiking(gr_f, 2) <= 2:
-        _rows_sum(gr_f, w, X[o_pk:o_dcn])
-        ints[_DONE_GR_PK] = 1
-    if not ints[_DONE_MF_DCN] and _n_spiking(mf_f, 2) <= 2:
-        _rows_sum(mf_f, w_mf_dcn, X[o_dcn:])
-        ints[_DONE_MF_DCN] = 1
-    if not ints[_DONE_MF_GR] and _csr_sum(mf_f, mg_indptr, mg_indices, mg_data, X[:o_pk], count):
-        ints[_DONE_MF_GR] = 1
-    if not (ints[_DONE_GR_PK] and ints[_DONE_MF_DCN] and ints[_DONE_MF_GR]):
-        return
-    # 1. one-to-one inputs of the previous step's spikes (IO->PK, PK->DCN), then the noise
-    for j in range(n_pk):
-        xj = X[o_pk + j]
-        if io_prev[0, j]:
-            xj = xj + w_io_pk[j, j]
-        if ints[_HAS_PK_NOISE]:
-            xj = xj + pk_noise[0, j]
-        X[o_pk + j] = xj
-    for j in range(n_dcn):
-        xj = X[o_dcn + j]
-        if S[o_pk + j]:
-            xj = xj + w_pk_dcn[j, j]
-        if ints[_HAS_DCN_NOISE]:
-            xj = xj + dcn_noise[0, j]
-        X[o_dcn + j] = xj
-    # 2. LIFNodes.forward of GR, PK, DCN (MF and IO are Input layers: the caller sets them)
-    dt = scal[_DT]
-    for i in range(n_lif):
+    for k in range(x.shape[0]):
+        i = start + k
         vi = (F[0, i] - C[0, i]) * C[1, i]
         vi = vi + C[0, i]
-        xi = X[i]
+        xi = x[k]
         if F[1, i] > zero:
             xi = zero
         F[1, i] = F[1, i] - dt
@@ -170,11 +124,62 @@ def _kernel(mf_now, io_now, io_prev, pk_noise, dcn_noise, F, S, X, C, M, scal, i
         else:
             F[0, i] = vi
             S[i] = False
-    n_mf = mf_now.shape[1]
-    for i in range(n_mf):
-        M[i] = one if mf_now[0, i] else zero
+
+
+@numba.njit(cache=True)
+def _kernel(mf_now, io_now, io_prev, pk_noise, dcn_noise, F, S, x_gr, x_pk, x_dcn, C, mf_f, gr_f, scal, ints,
+            w_io_pk, w_pk_dcn, w, traces, mg_indptr, mg_indices, mg_data, count, w_mf_dcn, io_idx):
+    """One network step in place.
+
+    ``F[0]``, ``F[1]``, ``S``: voltages, refractory counters and spikes of GR, PK and DCN,
+    concatenated; ``C`` rows rest, decay, thresh, reset, refrac of the same cells; ``x_*``: the
+    layers' inputs; ``mf_f``, ``gr_f``: float copies of MF and GR spikes (written for the next
+    step's dense products); spikes and noise ``[1, n]``. Sets ``ints[_CHANGED]`` to 1 if the rule changed (and clamped)
+    ``w``, else 0.
+    """
+    zero = np.float32(0.0)
+    one = np.float32(1.0)
+    n_gr, n_pk, n_dcn = ints[_N_GR], ints[_N_PK], ints[_N_DCN]
+    o_pk, o_dcn = n_gr, n_gr + n_pk
+    ints[_CHANGED] = 0
+    # 0. the dense products (Connection.compute: s.float() @ w) not done yet (``_DONE_*``),
+    # where every sum has at most two non-zero terms, so that its float32 value is the same in
+    # any order, hence BLAS's; if one is left, return before any state changed: the caller
+    # does it with BLAS and calls again
+    if not ints[_DONE_GR_PK] and _n_spiking(gr_f, 2) <= 2:
+        _rows_sum(gr_f, w, x_pk)
+        ints[_DONE_GR_PK] = 1
+    if not ints[_DONE_MF_DCN] and _n_spiking(mf_f, 2) <= 2:
+        _rows_sum(mf_f, w_mf_dcn, x_dcn)
+        ints[_DONE_MF_DCN] = 1
+    if not ints[_DONE_MF_GR] and _csr_sum(mf_f, mg_indptr, mg_indices, mg_data, x_gr, count):
+        ints[_DONE_MF_GR] = 1
+    if not (ints[_DONE_GR_PK] and ints[_DONE_MF_DCN] and ints[_DONE_MF_GR]):
+        return
+    # 1. one-to-one inputs of the previous step's spikes (IO->PK, PK->DCN), then the noise
+    for j in range(n_pk):
+        xj = x_pk[j]
+        if io_prev[0, j]:
+            xj = xj + w_io_pk[j, j]
+        if ints[_HAS_PK_NOISE]:
+            xj = xj + pk_noise[0, j]
+        x_pk[j] = xj
+    for j in range(n_dcn):
+        xj = x_dcn[j]
+        if S[o_pk + j]:
+            xj = xj + w_pk_dcn[j, j]
+        if ints[_HAS_DCN_NOISE]:
+            xj = xj + dcn_noise[0, j]
+        x_dcn[j] = xj
+    # 2. LIFNodes.forward of GR, PK, DCN (MF and IO are Input layers: the caller sets them)
+    dt = scal[_DT]
+    _lif(F, S, C, 0, x_gr, dt)
+    _lif(F, S, C, o_pk, x_pk, dt)
+    _lif(F, S, C, o_dcn, x_dcn, dt)
+    for i in range(mf_f.shape[0]):
+        mf_f[i] = one if mf_now[0, i] else zero
     for i in range(n_gr):
-        M[n_mf + i] = one if S[i] else zero
+        gr_f[i] = one if S[i] else zero
     if not ints[_LEARN]:
         return
     # 3. CerebellarSTDP.update: decay, LTD (history before this step), traces += GR, LTP, clamp
@@ -323,21 +328,26 @@ class FusedStepper:
             start += n
         self._F = np.zeros((2, n_lif), dtype=np.float32)
         self._S = np.zeros(n_lif, dtype=bool)
-        self._X = np.zeros(n_lif, dtype=np.float32)
+        # the layers' buffers are torch views of these two tensors, so that they share their
+        # version counter: any in-place write to a layer's state bumps _S_t's / _F_t's
         self._S_t = torch.from_numpy(self._S)
+        self._F_t = torch.from_numpy(self._F)
         self._C = np.concatenate([_lif_consts(layer) for layer in self._lif], axis=1)
         self._own: list[tuple[torch.nn.Module, str, torch.Tensor]] = []
         for layer, sl in zip(self._lif, self._slices):
-            for name, view in (("v", self._F[0, sl]), ("refrac_count", self._F[1, sl]), ("s", self._S[sl])):
-                self._own.append((layer, name, torch.from_numpy(view).view(1, -1)))
+            for name, view in (("v", self._F_t[0, sl]), ("refrac_count", self._F_t[1, sl]), ("s", self._S_t[sl])):
+                self._own.append((layer, name, view.view(1, -1)))
         self._adopt()
         # inputs of the dense products (float spikes of MF and GR) and their outputs, as torch
         # views for torch.mm(out=)
         n_mf, n_gr = cn.mf.n, cn.gr.n
-        self._M = np.zeros(n_mf + n_gr, dtype=np.float32)
-        self._mf_f = torch.from_numpy(self._M[:n_mf]).view(1, -1)
-        self._gr_f = torch.from_numpy(self._M[n_mf:]).view(1, -1)
-        self._x_t = [torch.from_numpy(self._X[sl]).view(1, -1) for sl in self._slices]
+        # (separate torch allocations, 64-byte aligned as BindsNET's own temporaries: with more
+        # than one thread MKL's sums can depend on the operands' alignment)
+        self._mf_f = torch.zeros(1, n_mf)
+        self._gr_f = torch.zeros(1, n_gr)
+        self._x_t = [torch.zeros(1, n) for n in sizes]
+        self._mf_np, self._gr_np = self._mf_f.numpy()[0], self._gr_f.numpy()[0]
+        self._x_np = [t.numpy()[0] for t in self._x_t]
         self._mm = [
             (self._mf_f, cn.mf_gr, self._x_t[0]),
             (self._gr_f, cn.gr_pk, self._x_t[1]),
@@ -415,8 +425,8 @@ class FusedStepper:
         m_t, m_v, s_v = self._mirror
         if mf_prev is not m_t or mf_prev._version != m_v or self._S_t._version != s_v:
             n_mf = cn.mf.n
-            np.copyto(self._M[:n_mf], mf_prev.numpy().reshape(-1))
-            np.copyto(self._M[n_mf:], self._S[self._slices[0]])
+            np.copyto(self._mf_np, mf_prev.numpy().reshape(-1))
+            np.copyto(self._gr_np, self._S[self._slices[0]])
         mg = cn.mf_gr.w
         if mg._version != self._csr_version or mg is not self._csr_w:
             self._build_csr(mg)
@@ -440,18 +450,16 @@ class FusedStepper:
             mf_spikes.numpy(), io_now, io_last if io_prev is io_last_t else io_prev.numpy(),
             self._empty if pk_noise is None else pk_noise.numpy(),
             self._empty if dcn_noise is None else dcn_noise.numpy(),
-            self._F, self._S, self._X, self._C, self._M, self._scal, ints,
+            self._F, self._S, *self._x_np, self._C, self._mf_np, self._gr_np, self._scal, ints,
             self._np(cn.io_pk.w), self._np(cn.pk_dcn.w), self._np(w_t), traces,
             self._csr[0], self._csr[1], self._csr[2], self._count, self._np(cn.mf_dcn.w), self._io_idx,
         )
         # a product whose source had more than two spikes: the same BLAS call as
         # Connection.compute now (float32 sums of three or more terms depend on their order);
         # the kernel does the others, or returns early asking for MF->GR's
-        n_mf = self._ints[_N_MF]
-        M = self._M
         ints[_DONE_MF_GR] = 0
-        ints[_DONE_GR_PK] = np.count_nonzero(M[n_mf:]) > 2
-        ints[_DONE_MF_DCN] = np.count_nonzero(M[:n_mf]) > 2
+        ints[_DONE_GR_PK] = np.count_nonzero(self._gr_np) > 2
+        ints[_DONE_MF_DCN] = np.count_nonzero(self._mf_np) > 2
         for slot, (src, conn, out) in zip((_DONE_GR_PK, _DONE_MF_DCN), self._mm[1:]):
             if ints[slot]:
                 torch.mm(src, conn.w, out=out)

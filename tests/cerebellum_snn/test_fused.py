@@ -170,3 +170,52 @@ def test_engine_is_a_config_choice():
 
     with pytest.raises(ParameterError, match="fused"):
         CerebellumParams(engine="nest")
+
+
+@pytest.mark.parametrize(
+    "sizes",
+    [None, {"mf": 400, "gr": 10000, "grid": (100, 100)}, {"mf": 160, "gr": 1000, "grid": (25, 40)}],
+    ids=["default", "gr10000", "gr1000"],
+)
+def test_every_product_path_matches_network_run(sizes):
+    """Random input spikes from sparse to dense, so the kernel's sparse sums (at most two terms),
+    its early return for MF->GR and the BLAS products before it are all taken; state and weights
+    equal to Network.run's after every step."""
+    from cerebellum_snn.engines import step_fused, step_network_run
+    from cerebellum_snn.params import EncodingParams, SizeParams
+
+    p = CerebellumParams()
+    if sizes is not None:
+        p = dataclasses.replace(
+            p,
+            sizes=SizeParams(mf=sizes["mf"], gr=sizes["gr"]),
+            encoding=dataclasses.replace(EncodingParams(), gr_grid=sizes["grid"]),
+        )
+    a = build_network(p, 1.0, torch.Generator().manual_seed(3))
+    b = build_network(p, 1.0, torch.Generator().manual_seed(3))
+    for cn in (a, b):
+        cn.rule.ensure_state()
+    rng = np.random.default_rng(0)
+    n_mf, n_pk = p.sizes.mf, p.sizes.pk
+    steps = 300 if sizes is None else 120
+    resets = 0
+    for t in range(steps):
+        if t > 40 and a.gr.s.any() and resets < 3:  # GR spiked last step: its float copy must go
+            for cn in (a, b):
+                cn.network.reset_state_variables()
+                cn.rule.reset_state_variables()
+            resets += 1
+        density = (0.0, 0.005, 0.02, 0.3)[(t // 10) % 4]
+        mf = torch.from_numpy(rng.random((1, n_mf)) < density)
+        io = torch.from_numpy(rng.random((1, n_pk)) < 0.05)
+        noise = torch.from_numpy(rng.normal(0.0, 2.0, (1, 2 * n_pk)).astype(np.float32))
+        step_network_run(a, mf.clone(), io.clone(), noise[:, :n_pk].clone(), noise[:, n_pk:].clone())
+        step_fused(b, mf, io, noise[:, :n_pk], noise[:, n_pk:])
+        for name in ("gr", "pk", "dcn"):
+            la, lb = getattr(a, name), getattr(b, name)
+            assert torch.equal(la.s, lb.s), (t, name)
+            assert torch.equal(la.v, lb.v), (t, name)
+            assert torch.equal(la.refrac_count, lb.refrac_count), (t, name)
+        assert torch.equal(a.gr_pk.w, b.gr_pk.w), t
+        assert torch.equal(a.rule.traces, b.rule.traces), t
+    assert resets == 3
