@@ -131,17 +131,6 @@ class _Loop:
         return {"inputs": inputs, "commands": commands, "series": result.series}
 
 
-def _closed_loop(cfg, engines, repeats: int) -> dict[str, list[float]]:
-    loops = {e: _Loop(cfg, e) for e in engines}
-    for loop in loops.values():  # warm-up: numba compilation or cache load, first-touch costs
-        loop.trial_us_per_step()
-    times = {e: [] for e in engines}
-    for _ in range(repeats):
-        for e in engines:
-            times[e].append(loops[e].trial_us_per_step())
-    return times
-
-
 # ------------------------------------------------------------------------------ the parts
 def _time_parts(cfg, engine: str, rec: dict, learning: bool) -> dict[str, float]:
     """Replay the recorded cerebellar inputs through the steps of ``CerebellarController.step``,
@@ -245,22 +234,33 @@ def _time_plant_and_logging(cfg, rec: dict) -> dict[str, float]:
     return {"plant": t_plant / n * 1e6, "logging": t_log / n * 1e6}
 
 
-def _parts(cfg, engines, rec: dict, loop_us: dict[str, float], repeats: int) -> dict[str, dict[str, float]]:
+def _measure(cfg, engines, repeats: int) -> tuple[dict, dict, dict]:
+    """Closed-loop trials and part replays, interleaved per repeat (so that a change of the
+    machine's load hits every engine and part alike); medians.
+
+    Returns the closed loop's us/step per engine (median), every trial's, and the parts."""
+    loops = {e: _Loop(cfg, e) for e in engines}
+    for loop in loops.values():  # warm-up: numba compilation or cache load, first-touch costs
+        loop.trial_us_per_step()
+    rec = loops[engines[0]].record()
+    loop_runs = {e: [] for e in engines}
     runs = {(e, learn): [] for e in engines for learn in (True, False)}
     shared = []
     for _ in range(repeats):
         for e in engines:
+            loop_runs[e].append(loops[e].trial_us_per_step())
             for learn in (True, False):
                 runs[e, learn].append(_time_parts(cfg, e, rec, learn))
         shared.append(_time_plant_and_logging(cfg, rec))
+    loop_us = {e: _median(v) for e, v in loop_runs.items()}
     plant = _median([s["plant"] for s in shared])
     logging = _median([s["logging"] for s in shared])
-    out = {}
+    parts = {}
     for e in engines:
         on = {k: _median([r[k] for r in runs[e, True]]) for k in runs[e, True][0]}
         off_net = _median([r["network"] for r in runs[e, False]])
         known = on["encoders"] + on["noise"] + on["network"] + on["decoder"]
-        out[e] = {
+        parts[e] = {
             "encoders": on["encoders"],
             "noise": on["noise"],
             "network_step": off_net,
@@ -272,7 +272,7 @@ def _parts(cfg, engines, rec: dict, loop_us: dict[str, float], repeats: int) -> 
             "loop_other": loop_us[e] - on["controller_step"] - plant - logging,
             "closed_loop": loop_us[e],
         }
-    return out
+    return loop_us, loop_runs, parts
 
 
 # ------------------------------------------------------------------------------ scaling
@@ -315,11 +315,8 @@ def run_bench(repeats: int = 5, quick: bool = False) -> dict:
         repeats = 1
     before = machine()
     started = time.perf_counter()
-    loop_runs = _closed_loop(cfg, ENGINES, repeats)
-    loop_us = {e: _median(v) for e, v in loop_runs.items()}
+    loop_us, loop_runs, parts = _measure(cfg, ENGINES, repeats)
     fastest = min(loop_us, key=loop_us.get)
-    rec = _Loop(cfg, fastest).record()
-    parts = _parts(cfg, ENGINES, rec, loop_us, repeats)
     scaling_steps = 50 if quick else 1000
     scaling_loop, scaling_net = _scaling(cfg, 1 if quick else max(3, repeats // 2), scaling_steps)
     after = machine()

@@ -1,0 +1,26 @@
+"""Smoke test of ``python -m experiments.bench --json``: the keys of its output (never times)."""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def test_bench_json_has_the_documented_keys():
+    out = subprocess.run(
+        [sys.executable, "-m", "experiments.bench", "--json", "--quick"],
+        cwd=ROOT, capture_output=True, text=True, timeout=600, check=True,
+    )
+    result = json.loads(out.stdout)
+    for key in ("realtime_factor", "speedup_vs_network_run", "per_step_us", "scaling_us_per_step",
+                "network_run_reference_us_per_step", "scaling_network_us_per_step", "machine"):
+        assert key in result, key
+    assert isinstance(result["realtime_factor"], float) and isinstance(result["speedup_vs_network_run"], float)
+    assert set(result["per_step_us"]) == {"fused", "bindsnet", "network_run"}
+    for parts in result["per_step_us"].values():
+        assert {"encoders", "network_step", "learning_rule", "decoder", "plant", "logging"} <= set(parts)
+    assert set(result["scaling_us_per_step"]) == {"100", "1000", "10000"}
+    assert result["fastest_engine"] in result["per_step_us"]
+    assert result["machine"]["nproc"] >= 1 and result["quick"] is True
