@@ -9,11 +9,16 @@ engines can be swapped between steps.
 
 One step, in ``Network.run``'s order (synchronous mode):
 
-1. Inputs from the previous step's spikes. The three dense connections (MF->GR, GR->PK, MF->DCN)
-   go through the very same MKL/BLAS product BindsNET uses (``torch.mm`` of the float spikes and
-   ``w``): a float32 sum depends on its order, and BLAS's order is not a plain loop, so only the
-   same call gives the same bits. The two one-to-one connections (IO->PK, PK->DCN, diagonal
-   weights) are one term each, exact in any order, and are added in the kernel:
+1. Inputs from the previous step's spikes. A float32 sum depends on its order and MKL's order
+   is not a plain loop (nor the same for every alignment and thread count), so a dense product
+   (MF->GR, GR->PK, MF->DCN; ``Connection.compute`` is ``s.float() @ w``) is done in the kernel
+   only where every output is a sum of at most two non-zero terms (adding zeros is exact, and
+   ``a + b`` is rounded once whatever the order): GR->PK and MF->DCN when at most two of their
+   sources spiked, MF->GR (sparse, a CSR copy of ``w`` remade whenever ``w._version`` moves)
+   when no GR cell gets more than two spiking inputs. Otherwise the product is the very same
+   ``torch.mm`` BLAS call BindsNET makes, on 64-byte-aligned operands as BindsNET's own
+   temporaries are. The two one-to-one connections (IO->PK, PK->DCN, diagonal weights) are one
+   term each and are added in the kernel:
    ``x_pk = (0 + gr_pk) + io_pk + noise_pk``, ``x_dcn = (0 + mf_dcn) + pk_dcn + noise_dcn``.
 2. The layers: MF and IO take the encoded spikes (``Input.forward``: ``s = x``); GR, PK, DCN do
    BindsNET 0.3.4's ``LIFNodes.forward`` in float32 in its order::
@@ -27,12 +32,17 @@ One step, in ``Network.run``'s order (synchronous mode):
    traces += this step's GR spikes; LTP ``w[i, :] += f32(nu0)`` for every GR spike i; clamp to
    [wmin, wmax] if anything changed.
 
-The clamp is the only O(n_gr * n_pk) part besides the dense products. It clamps only the rows and
-columns this step changed when every other weight is known to be in bounds: the engine clamped the
+The clamp would be the only other O(n_gr * n_pk) part. It clamps only the rows and columns this
+step changed when every other weight is known to be in bounds: the engine clamped the
 whole matrix before and the tensor's ``_version`` (bumped by every in-place torch write, e.g.
 ``load_state_dict`` or ``w.mul_``) has not moved since. Clamping an in-bounds weight is a no-op,
 so this is still exactly BindsNET's full clamp. (A write through a numpy view of ``w`` does not
 bump ``_version``: write weights through torch.)
+
+State layout: the voltages, refractory counters and spikes of GR, PK and DCN live in two
+tensors owned by the engine, and the layers' buffers are views of them (so one kernel call with
+few arguments steps all three layers; a buffer replaced by someone else is taken back, values
+included, at the next step).
 
 Differences from ``Network.run`` that have no effect on any value: the LIF layers' spike tensors
 ``s`` are overwritten in place each step instead of being replaced by a new tensor (so an array
@@ -258,8 +268,6 @@ def _unsupported(cn: CerebellarNetwork) -> list[str]:
     expected = [("mf", "gr"), ("gr", "pk"), ("io", "pk"), ("mf", "dcn"), ("pk", "dcn")]
     if list(net.connections) != expected:
         problems.append(f"connections {list(net.connections)} (expects {expected})")
-    if net.monitors:
-        pass  # monitors are read by the caller from the live state; nothing to do here
     for name in ("gr", "pk", "dcn"):
         layer = getattr(cn, name)
         if type(layer) is not LIFNodes:
