@@ -132,24 +132,27 @@ class _Loop:
 
 
 # ------------------------------------------------------------------------------ the parts
-def _time_parts(cfg, engine: str, rec: dict, learning: bool) -> dict[str, float]:
+def _time_parts(cfg, engine: str, rec: dict) -> dict[str, float]:
     """Replay the recorded cerebellar inputs through the steps of ``CerebellarController.step``,
-    timing each (microseconds per step, totals over the trial)."""
+    timing each (microseconds per step over the trial).
+
+    Three controllers take the same inputs in lock step, so that a change of load hits them
+    alike: one is stepped part by part with learning on, one only through its engine with
+    learning off (``network_step``; the rule is the difference), one by its own ``step``
+    (the whole, of which ``controller_other`` is what the parts leave)."""
     import torch
 
     from cerebellum_snn.controller import CerebellarController
 
-    ctrl = CerebellarController(dataclasses.replace(cfg.cerebellum, engine=engine), dt_ms=cfg.dt_ms, seed=cfg.seed)
-    ctrl.learning = learning
-    engine_fn = ctrl._engine
+    params = dataclasses.replace(cfg.cerebellum, engine=engine)
+    on, off, whole = (CerebellarController(params, dt_ms=cfg.dt_ms, seed=cfg.seed) for _ in range(3))
+    off.learning = False
     n_pk = cfg.cerebellum.sizes.pk
-    sigma = ctrl._noise_sigma
-    parts = ctrl.parts
     clock = time.perf_counter
-    t_enc = t_noise = t_net = t_dec = 0.0
-    s = np.zeros(4)
-    err = np.zeros(1)
-    for desired, measured, teaching in rec["inputs"]:
+    t = dict.fromkeys(("encoders", "noise", "network", "network_off", "decoder", "controller_step"), 0.0)
+
+    def parts(ctrl, desired, measured, teaching, s, err):
+        """The body of CerebellarController.step, part by part; seconds per part."""
         t0 = clock()
         s[0], s[1] = desired
         s[2], s[3] = measured
@@ -160,29 +163,29 @@ def _time_parts(cfg, engine: str, rec: dict, learning: bool) -> dict[str, float]
         io = ctrl.io_encoder.encode(e[0])
         mf_t, io_t = torch.from_numpy(mf).unsqueeze(0), torch.from_numpy(io).unsqueeze(0)
         t1 = clock()
-        z = ctrl.noise_rng.standard_normal(sigma.size)
-        noise = torch.from_numpy((z * sigma).astype(np.float32)).unsqueeze(0)
+        z = ctrl.noise_rng.standard_normal(ctrl._noise_sigma.size)
+        noise = torch.from_numpy((z * ctrl._noise_sigma).astype(np.float32)).unsqueeze(0)
         pk_noise, dcn_noise = noise[:, :n_pk], noise[:, n_pk:]
         t2 = clock()
-        engine_fn(parts, mf_t, io_t, pk_noise, dcn_noise)
+        ctrl._engine(ctrl.parts, mf_t, io_t, pk_noise, dcn_noise)
         t3 = clock()
-        ctrl.decoder.decode(parts.dcn.s[0].numpy())
+        ctrl.decoder.decode(ctrl.parts.dcn.s[0].numpy())
         t4 = clock()
-        t_enc += t1 - t0
-        t_noise += t2 - t1
-        t_net += t3 - t2
-        t_dec += t4 - t3
-    n = len(rec["inputs"])
-    # the whole controller step on the same inputs
-    ctrl.reset()
-    step = ctrl.step
-    t0 = clock()
+        return t1 - t0, t2 - t1, t3 - t2, t4 - t3
+
+    s_on, e_on, s_off, e_off = np.zeros(4), np.zeros(1), np.zeros(4), np.zeros(1)
     for desired, measured, teaching in rec["inputs"]:
-        step(desired, measured, teaching)
-    t_step = clock() - t0
-    us = 1e6 / n
-    return {"encoders": t_enc * us, "noise": t_noise * us, "network": t_net * us, "decoder": t_dec * us,
-            "controller_step": t_step * us}
+        enc, noi, net, dec = parts(on, desired, measured, teaching, s_on, e_on)
+        t["encoders"] += enc
+        t["noise"] += noi
+        t["network"] += net
+        t["decoder"] += dec
+        t["network_off"] += parts(off, desired, measured, teaching, s_off, e_off)[2]
+        t0 = clock()
+        whole.step(desired, measured, teaching)
+        t["controller_step"] += clock() - t0
+    us = 1e6 / len(rec["inputs"])
+    return {k: v * us for k, v in t.items()}
 
 
 def _time_plant_and_logging(cfg, rec: dict) -> dict[str, float]:
@@ -244,21 +247,20 @@ def _measure(cfg, engines, repeats: int) -> tuple[dict, dict, dict]:
         loop.trial_us_per_step()
     rec = loops[engines[0]].record()
     loop_runs = {e: [] for e in engines}
-    runs = {(e, learn): [] for e in engines for learn in (True, False)}
+    runs = {e: [] for e in engines}
     shared = []
     for _ in range(repeats):
         for e in engines:
             loop_runs[e].append(loops[e].trial_us_per_step())
-            for learn in (True, False):
-                runs[e, learn].append(_time_parts(cfg, e, rec, learn))
+            runs[e].append(_time_parts(cfg, e, rec))
         shared.append(_time_plant_and_logging(cfg, rec))
     loop_us = {e: _median(v) for e, v in loop_runs.items()}
     plant = _median([s["plant"] for s in shared])
     logging = _median([s["logging"] for s in shared])
     parts = {}
     for e in engines:
-        on = {k: _median([r[k] for r in runs[e, True]]) for k in runs[e, True][0]}
-        off_net = _median([r["network"] for r in runs[e, False]])
+        on = {k: _median([r[k] for r in runs[e]]) for k in runs[e][0]}
+        off_net = on["network_off"]
         known = on["encoders"] + on["noise"] + on["network"] + on["decoder"]
         parts[e] = {
             "encoders": on["encoders"],
@@ -297,7 +299,7 @@ def _scaling(cfg, repeats: int, steps: int) -> tuple[dict[str, float], dict[str,
         loop.trial_us_per_step()
         loop_us[str(gr)] = _median([loop.trial_us_per_step() for _ in range(repeats)])
         rec = loop.record()
-        net_us[str(gr)] = _median([_time_parts(c, "fused", rec, True)["network"] for _ in range(repeats)])
+        net_us[str(gr)] = _median([_time_parts(c, "fused", rec)["network"] for _ in range(repeats)])
     return loop_us, net_us
 
 
