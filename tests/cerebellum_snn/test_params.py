@@ -103,8 +103,10 @@ def test_unbalanced_nu0_is_rejected_unless_allowed():
 
 
 def test_engine_choice_checked():
-    with pytest.raises(ParameterError):
-        CerebellumParams(engine="fused")
+    for engine in ("network_run", "bindsnet", "fused"):
+        assert CerebellumParams(engine=engine).engine == engine
+    with pytest.raises(ParameterError, match="engine"):
+        CerebellumParams(engine="brian2")
 
 
 def test_frozen():
