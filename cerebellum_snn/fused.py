@@ -345,6 +345,9 @@ class FusedStepper:
         for layer, sl in zip(self._lif, self._slices):
             for name, view in (("v", self._F_t[0, sl]), ("refrac_count", self._F_t[1, sl]), ("s", self._S_t[sl])):
                 self._own.append((layer, name, view.view(1, -1)))
+        self._own_fast = [(layer._buffers, name, mine) for layer, name, mine in self._own]
+        self._input_buffers = (cn.mf._buffers, cn.io._buffers)
+        self._params = tuple(getattr(cn, c)._parameters for c in ("mf_gr", "gr_pk", "io_pk", "pk_dcn", "mf_dcn"))
         self._adopt()
         # inputs of the dense products (float spikes of MF and GR) and their outputs, as torch
         # views for torch.mm(out=)
@@ -356,11 +359,6 @@ class FusedStepper:
         self._x_t = [torch.zeros(1, n) for n in sizes]
         self._mf_np, self._gr_np = self._mf_f.numpy()[0], self._gr_f.numpy()[0]
         self._x_np = [t.numpy()[0] for t in self._x_t]
-        self._mm = [
-            (self._mf_f, cn.mf_gr, self._x_t[0]),
-            (self._gr_f, cn.gr_pk, self._x_t[1]),
-            (self._mf_f, cn.mf_dcn, self._x_t[2]),
-        ]
         lo, hi = rule._bounds
         self._scal = np.array(
             [cn.gr.dt.item(), *rule._decays.reshape(2).tolist(), rule.nu0, -rule.nu1, lo, hi], dtype=np.float32
@@ -422,36 +420,41 @@ class FusedStepper:
     ) -> None:
         """One step (spikes ``[1, n]`` bool tensors; noise ``[1, n]`` float32 mV or None)."""
         cn = self.cn
-        for layer, name, mine in self._own:
-            if layer._buffers[name] is not mine:
+        for buffers, name, mine in self._own_fast:
+            if buffers[name] is not mine:
                 self._adopt()
                 break
-        mf_prev = cn.mf._buffers["s"]
-        io_prev = cn.io._buffers["s"]
+        mf_buffers, io_buffers = self._input_buffers
+        mf_prev = mf_buffers["s"]
+        io_prev = io_buffers["s"]
         # the float spikes are still those the last step wrote unless MF's or GR's spikes were
         # replaced or written since (reset_state_variables, load_state_dict, another engine)
         m_t, m_v, s_v = self._mirror
         if mf_prev is not m_t or mf_prev._version != m_v or self._S_t._version != s_v:
-            n_mf = cn.mf.n
             np.copyto(self._mf_np, mf_prev.numpy().reshape(-1))
             np.copyto(self._gr_np, self._S[self._slices[0]])
-        mg = cn.mf_gr.w
+        p_mg, p_gp, p_ip, p_pd, p_md = self._params  # the connections' _parameters dicts
+        mg = p_mg["w"]
         if mg._version != self._csr_version or mg is not self._csr_w:
             self._build_csr(mg)
         rule = cn.gr_pk.update_rule
         learn = bool(cn.network.learning)
-        ints = self._ints
-        ints[_LEARN] = learn
         if learn:
             if rule.traces is None or rule.traces.shape[-1] != cn.gr.n:
                 rule.ensure_state()
             traces = self._np(rule.traces)[:, 0, :]
         else:
             traces = self._empty.reshape(2, 0)
-        w_t = cn.gr_pk.w
-        ints[_CLEAN] = w_t._version == self._clean_version
-        ints[_HAS_PK_NOISE] = pk_noise is not None
-        ints[_HAS_DCN_NOISE] = dcn_noise is not None
+        w_t = p_gp["w"]
+        md = p_md["w"]
+        gr_many = np.count_nonzero(self._gr_np) > 2
+        mf_many = np.count_nonzero(self._mf_np) > 2
+        # flags: learn, clean, noise given, and which dense products are done already
+        ints = self._ints
+        ints[_LEARN:_HAS_DCN_NOISE + 1] = (
+            learn, w_t._version == self._clean_version, pk_noise is not None, dcn_noise is not None,
+        )
+        ints[_DONE_MF_GR:_DONE_MF_DCN + 1] = (0, gr_many, mf_many)
         io_now = io_spikes.numpy()
         io_last_t, io_last = self._io_last
         args = (
@@ -459,29 +462,27 @@ class FusedStepper:
             self._empty if pk_noise is None else pk_noise.numpy(),
             self._empty if dcn_noise is None else dcn_noise.numpy(),
             self._F, self._S, *self._x_np, self._C, self._mf_np, self._gr_np, self._scal, ints,
-            self._np(cn.io_pk.w), self._np(cn.pk_dcn.w), self._np(w_t), traces,
-            self._csr[0], self._csr[1], self._csr[2], self._count, self._np(cn.mf_dcn.w), self._io_idx,
+            self._np(p_ip["w"]), self._np(p_pd["w"]), self._np(w_t), traces,
+            self._csr[0], self._csr[1], self._csr[2], self._count, self._np(md), self._io_idx,
         )
         # a product whose source had more than two spikes: the same BLAS call as
         # Connection.compute now (float32 sums of three or more terms depend on their order);
         # the kernel does the others, or returns early asking for MF->GR's
-        ints[_DONE_MF_GR] = 0
-        ints[_DONE_GR_PK] = np.count_nonzero(self._gr_np) > 2
-        ints[_DONE_MF_DCN] = np.count_nonzero(self._mf_np) > 2
-        for slot, (src, conn, out) in zip((_DONE_GR_PK, _DONE_MF_DCN), self._mm[1:]):
-            if ints[slot]:
-                torch.mm(src, conn.w, out=out)
+        x_gr, x_pk, x_dcn = self._x_t
+        if gr_many:
+            torch.mm(self._gr_f, w_t, out=x_pk)
+        if mf_many:
+            torch.mm(self._mf_f, md, out=x_dcn)
         _kernel(*args)
         if not ints[_DONE_MF_GR]:
-            src, conn, out = self._mm[0]
-            torch.mm(src, conn.w, out=out)
+            torch.mm(self._mf_f, mg, out=x_gr)
             ints[_DONE_MF_GR] = 1
             _kernel(*args)
         if ints[_CHANGED]:
             self._clean_version = w_t._version
         # Input.forward: the layer's spikes are the given tensor (Module.__setattr__ of a buffer)
-        cn.mf._buffers["s"] = mf_spikes
-        cn.io._buffers["s"] = io_spikes
+        mf_buffers["s"] = mf_spikes
+        io_buffers["s"] = io_spikes
         self._io_last = (io_spikes, io_now)
         self._mirror = (mf_spikes, mf_spikes._version, self._S_t._version)
 
