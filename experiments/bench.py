@@ -146,6 +146,9 @@ def _time_parts(cfg, engine: str, rec: dict) -> dict[str, float]:
 
     params = dataclasses.replace(cfg.cerebellum, engine=engine)
     on, off, whole = (CerebellarController(params, dt_ms=cfg.dt_ms, seed=cfg.seed) for _ in range(3))
+    for ctrl in (on, off, whole):  # first call: the engine's one-off set-up (fused) stays untimed
+        ctrl.step(*rec["inputs"][0])
+        ctrl.reset()
     off.learning = False
     n_pk = cfg.cerebellum.sizes.pk
     clock = time.perf_counter
@@ -291,16 +294,22 @@ def _sized(cfg, gr: int):
 
 
 def _scaling(cfg, repeats: int, steps: int) -> tuple[dict[str, float], dict[str, float]]:
-    loop_us, net_us = {}, {}
+    """Closed loop and network step (fused) per GR size, the sizes interleaved per repeat."""
+    loops, recs = {}, {}
     for gr in SCALING:
         c = _sized(cfg, gr)
         c = dataclasses.replace(c, trajectory=dataclasses.replace(c.trajectory, duration_s=steps * c.dt_s))
-        loop = _Loop(c, "fused")
-        loop.trial_us_per_step()
-        loop_us[str(gr)] = _median([loop.trial_us_per_step() for _ in range(repeats)])
-        rec = loop.record()
-        net_us[str(gr)] = _median([_time_parts(c, "fused", rec)["network"] for _ in range(repeats)])
-    return loop_us, net_us
+        loops[gr] = _Loop(c, "fused")
+        loops[gr].trial_us_per_step()  # warm-up
+        recs[gr] = loops[gr].record()
+    loop_runs = {gr: [] for gr in SCALING}
+    net_runs = {gr: [] for gr in SCALING}
+    for _ in range(repeats):
+        for gr, loop in loops.items():
+            loop_runs[gr].append(loop.trial_us_per_step())
+            net_runs[gr].append(_time_parts(loop.cfg, "fused", recs[gr])["network"])
+    return ({str(gr): _median(v) for gr, v in loop_runs.items()},
+            {str(gr): _median(v) for gr, v in net_runs.items()})
 
 
 # ------------------------------------------------------------------------------ main
@@ -319,8 +328,8 @@ def run_bench(repeats: int = 5, quick: bool = False) -> dict:
     started = time.perf_counter()
     loop_us, loop_runs, parts = _measure(cfg, ENGINES, repeats)
     fastest = min(loop_us, key=loop_us.get)
-    scaling_steps = 50 if quick else 1000
-    scaling_loop, scaling_net = _scaling(cfg, 1 if quick else max(3, repeats // 2), scaling_steps)
+    scaling_steps = 50 if quick else 2000
+    scaling_loop, scaling_net = _scaling(cfg, repeats, scaling_steps)
     after = machine()
     network_only = {e: parts[e]["network_step"] + parts[e]["learning_rule"] for e in ENGINES}
     return {
