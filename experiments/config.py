@@ -336,12 +336,14 @@ def config_from_dict(data: dict, src: str, overrides: list[str] | tuple[str, ...
             apply_override(data, key, value)
         except ValueError as err:
             problems.append(("--set", "", str(err)))
+    # the file's own problems are reported beside the bad overrides (those are left out)
+    try:
+        cfg = build(Config, data)
+    except SchemaProblems as err:
+        problems.extend((src, key, msg) for key, msg in err.problems)
     if problems:
         raise ConfigError(problems)
-    try:
-        return build(Config, data)
-    except SchemaProblems as err:
-        raise ConfigError([(src, key, msg) for key, msg in err.problems]) from None
+    return cfg
 
 
 def dump_config(cfg: Config, extra: dict | None = None) -> str:

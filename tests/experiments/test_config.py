@@ -149,3 +149,9 @@ def test_help_is_fast_and_imports_no_torch():
             "except SystemExit:\n    pass\n"
             "sys.exit(1 if 'torch' in sys.modules else 0)")
     assert subprocess.run([sys.executable, "-c", code], capture_output=True).returncode == 0
+
+
+def test_bad_override_and_bad_file_are_reported_together(tmp_path):
+    lines = _problems(tmp_path, "name: x\nsede: 1\n", ["pd.kq=1"])
+    text = "\n".join(lines)
+    assert "--set pd.kq: no such key" in text and "sede: unknown key" in text
