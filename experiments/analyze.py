@@ -34,12 +34,10 @@ def split_periodic(x: np.ndarray, period_steps: int) -> tuple[np.ndarray, float]
 
 def analyze(run_dir: Path) -> dict:
     """Per phase: the systematic/noise split of the error and of the commands (see module doc)."""
-    import yaml
-
-    from .config import config_from_dict
+    from .config import load_config
 
     run_dir = Path(run_dir)
-    cfg = config_from_dict(yaml.safe_load((run_dir / "config.yaml").read_text()), str(run_dir / "config.yaml"))
+    cfg = load_config(run_dir / "config.yaml")
     if cfg.trajectory.kind != "sine":
         raise ValueError(f"{run_dir}: the trajectory is a {cfg.trajectory.kind!r}, not periodic")
     period = round(1.0 / (cfg.trajectory.frequency_hz * cfg.dt_s))

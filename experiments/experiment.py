@@ -218,13 +218,9 @@ def run_experiment(cfg: Config, run_dir: Path, config_path: str, progress: bool 
     cerebellum = None
     weights: dict = {}
     if uses_cerebellum(cfg):
-        import torch
-
+        # (the controller sets torch's threads from cerebellum.torch_threads, 1 by default)
         from cerebellum_snn.controller import CerebellarController
 
-        # the network's tensors are tiny: one thread is fastest, and it keeps parallel runs
-        # (sweeps, other users of the machine) from oversubscribing the cores
-        torch.set_num_threads(1)
         cerebellum = CerebellarController(cfg.cerebellum, dt_ms=cfg.dt_ms, seed=cfg.seed)
         if cfg.cerebellum.init_weights is not None and not (resume and resume_file.exists()):
             # (a resumed run restores its weights from resume.pt: the source file is not needed)

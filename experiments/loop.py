@@ -62,10 +62,6 @@ class TrialResult:
     series: dict[str, np.ndarray]
     raster: dict[str, np.ndarray]  #: population -> bool [steps, neurons] for the raster window
 
-    @property
-    def error_deg(self) -> np.ndarray:
-        return self.series["desired_deg"].astype(np.float64) - self.series["measured_deg"]
-
 
 def teaching_signal(teaching: Teaching, e_angle: float, e_velocity: float, u_fb: float) -> float:
     """The dimensionless teaching error (see :class:`experiments.config.Teaching`)."""
