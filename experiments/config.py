@@ -22,10 +22,13 @@ from baselines import ilc as _ilc
 from cerebellum_snn.construction import controller_problems
 from cerebellum_snn.params import CerebellumParams
 from cerebellum_snn.runtime import RuntimeOptions
-from plant import PDParams, PlantParams
+from plant import Disturbance, PDParams, PlantParams
+from plant.disturbance import disturbance_problems
 from plant.errors import ParameterError, check_non_negative, check_positive
 from plant.system import tick_problems
 from plant.trajectory import Trajectory
+
+from .protocols import Protocol, protocol_problems
 
 Controller = Literal["pd", "pd+ff", "ff"]
 #: the feed-forward learners: the spiking cerebellum and the two yardsticks of :mod:`baselines`
@@ -76,12 +79,20 @@ class Phase:
     controller's previous trial (in this phase or an earlier one), as a cerebellum that keeps
     running while the arm is put back at rest.
 
-    ``trajectory``, ``plant``: the world of this phase alone, when it differs from the top-level
-    one (a payload for a block of trials, a reference never trained on). In the YAML a phase
-    writes only the keys it changes (``plant: {arm: {payload_mass_kg: 0.12}}``); the loader
-    merges them over the top-level blocks (:func:`experiments.configfile.config_from_dict`), so
-    here, and in the resolved config, they are whole blocks; None: the top-level one. The
-    learner's structure is the same in every phase.
+    ``trajectory``, ``plant``, ``disturbance``: the world of this phase alone, when it differs
+    from the top-level one (a payload for a block of trials, a reference never trained on, a
+    torque pulse). In the YAML a phase writes only the keys it changes (``plant: {arm:
+    {payload_mass_kg: 0.12}}``); the loader merges them over the top-level blocks
+    (:func:`experiments.configfile.config_from_dict`), so here, and in the resolved config, they
+    are whole blocks; None: the top-level one. The learner's structure is the same in every phase.
+
+    ``references``: the trials cycle through these references (trial i runs ``references[i % n]``;
+    mixed training), each written as a partial block over the phase's ``trajectory``; None: every
+    trial runs the phase's one reference. They must all have the same ``duration_s``.
+
+    ``restart_learner``: before the phase's first trial the learner goes back to its state at the
+    start of the run (its initial weights, a fresh learner trained from scratch, e.g. the
+    payload protocol's reference of what 40 trials from scratch reach on the loaded arm).
     """
 
     name: str
@@ -91,9 +102,17 @@ class Phase:
     reset_cerebellum: bool = True
     trajectory: Trajectory | None = None
     plant: PlantParams | None = None
+    disturbance: Disturbance | None = None
+    references: tuple[Trajectory, ...] | None = None
+    restart_learner: bool = False
 
     def __post_init__(self):
         p = []
+        if self.references is not None and not self.references:
+            p.append(("references", "must list at least one reference (or be left out: every trial runs the "
+                                    "phase's trajectory)"))
+        if self.restart_learner and self.controller == "pd":
+            p.append(("restart_learner", "must be false with controller 'pd' (the cerebellum does not run)"))
         if not (0 < len(self.name) <= MAX_NAME and self.name.replace("_", "").replace("-", "").isalnum()
                 and self.name.isascii()):
             p.append(("name", f"must be a name of 1 to {MAX_NAME} letters, digits, '_' or '-', "
@@ -148,6 +167,8 @@ class Config:
     dt_ms: float = 1.0  #: [ms] one closed-loop tick: one BindsNET step, one plant tick
     trajectory: Trajectory = field(default_factory=Trajectory)
     plant: PlantParams = field(default_factory=PlantParams)
+    #: an external torque on the joint in every trial (a phase may carry its own); kind none: no torque
+    disturbance: Disturbance = field(default_factory=Disturbance)
     pd: PDParams = field(default_factory=PDParams)
     #: which learner is the feed-forward block (DESIGN.md); its parameters are the block of that name
     feedforward: Feedforward = "snn"
@@ -164,6 +185,8 @@ class Config:
     teaching: Teaching = field(default_factory=Teaching)
     phases: tuple[Phase, ...] = field(default_factory=_default_phases)
     recording: Recording = field(default_factory=Recording)
+    #: what the phases measure together (:mod:`experiments.protocols`); kind none: no protocol
+    protocol: Protocol = field(default_factory=Protocol)
 
     def __post_init__(self):
         p = []
@@ -206,9 +229,12 @@ class Config:
                 p += under("ilc", _ilc.delay_problems(self.ilc, self.dt_ms))
         return p
 
-    def _world_problems(self, prefix: str, traj: Trajectory, plant: PlantParams) -> list[tuple[str, str]]:
-        """The checks of one world (a reference on a plant): the top-level one, or a phase's own."""
-        p = []
+    def _world_problems(self, prefix: str, traj: Trajectory, plant: PlantParams,
+                        disturbance: Disturbance | None = None) -> list[tuple[str, str]]:
+        """The checks of one world (a reference on a plant, and a disturbance): the top-level one, or a
+        phase's own."""
+        p = [(f"{prefix}disturbance.{k}", m)
+             for k, m in disturbance_problems(disturbance or self.disturbance, plant, math.radians(traj.reach_deg))]
         if not _is_whole(traj.duration_s * 1e3 / self.dt_ms):
             p.append((f"{prefix}trajectory.duration_s", f"must be a whole number of dt_ms = {self.dt_ms} ms steps, "
                                                         f"got {traj.duration_s} s"))
@@ -228,13 +254,23 @@ class Config:
         """Each phase's own reference and plant, and what must not differ between phases."""
         p = []
         for i, ph in enumerate(self.phases):
-            if ph.trajectory is None and ph.plant is None:
+            if ph.trajectory is None and ph.plant is None and ph.disturbance is None and ph.references is None:
                 continue
             prefix = f"phases.{i}."
-            found = self._world_problems(prefix, self.trajectory_of(ph), self.plant_of(ph))
-            if ph.trajectory is None:  # the top-level reference, checked there: only its reach on this plant
-                found = [(f"{prefix}plant.arm.angle_limit_rad", m) for k, m in found if k.endswith("amplitude_deg")]
+            dist = self.disturbance_of(ph)
+            found = self._world_problems(prefix, self.trajectory_of(ph), self.plant_of(ph), dist)
+            if ph.trajectory is None:  # the top-level reference, checked there: its reach on this plant
+                found = [(f"{prefix}plant.arm.angle_limit_rad" if k.endswith("amplitude_deg") else k, m)
+                         for k, m in found if k.endswith("amplitude_deg") or ".disturbance." in k]
             p += found
+            for j, ref in enumerate(ph.references or ()):
+                p += [(k.replace(f"{prefix}trajectory.", f"{prefix}references.{j}."), m)
+                      for k, m in self._world_problems(prefix, ref, self.plant_of(ph), dist)
+                      if k.startswith(f"{prefix}trajectory.")]
+                if not p and ref.duration_s != ph.references[0].duration_s:
+                    p.append((f"{prefix}references.{j}.duration_s",
+                              f"every reference of a phase must have the same duration_s: got {ref.duration_s} s, "
+                              f"the first has {ph.references[0].duration_s} s"))
             if ph.plant is not None:
                 p += [(f"{prefix}plant.{k}" if k not in ("dt_s", "dt_ms") else "dt_ms", m)
                       for k, m in tick_problems(ph.plant, self.dt_s)]
@@ -254,6 +290,8 @@ class Config:
             return []
         p = self._world_problems("", self.trajectory, self.plant) + self._component_problems()
         p += self._phase_world_problems()
+        if not any(k.startswith("phases") for k, _ in p):
+            p += protocol_problems(self)
         period = self.feedforward_period_ms
         if period is not None and not (math.isfinite(period) and period >= self.dt_ms
                                        and _is_whole(period / self.dt_ms)):
@@ -268,9 +306,16 @@ class Config:
         """Whether any phase runs the feed-forward learner (every controller but ``pd``)."""
         return any(ph.controller != "pd" for ph in self.phases)
 
-    def trajectory_of(self, phase: Phase) -> Trajectory:
-        """The reference of ``phase``: its own, or the top-level one."""
+    def trajectory_of(self, phase: Phase, trial: int = 0) -> Trajectory:
+        """The reference of trial ``trial`` (from 0) of ``phase``: the phase's list's entry, its own,
+        or the top-level one."""
+        if phase.references:
+            return phase.references[trial % len(phase.references)]
         return self.trajectory if phase.trajectory is None else phase.trajectory
+
+    def disturbance_of(self, phase: Phase) -> Disturbance:
+        """The disturbance of ``phase``: its own, or the top-level one."""
+        return self.disturbance if phase.disturbance is None else phase.disturbance
 
     def plant_of(self, phase: Phase) -> PlantParams:
         """The plant of ``phase``: its own, or the top-level one."""

@@ -286,7 +286,7 @@ def config_from_dict(data: dict, src: str, overrides: list[str] | tuple[str, ...
 
 
 #: what a phase may change for itself: partial blocks merged over the top-level ones
-PHASE_WORLD_BLOCKS = ("trajectory", "plant")
+PHASE_WORLD_BLOCKS = ("trajectory", "plant", "disturbance")
 #: what is the same in every phase: the learner's structure and how it runs
 PHASE_FIXED_KEYS = ("feedforward", "feedforward_period_ms", "cerebellum", "adaptive_filter", "ilc", "runtime")
 
@@ -300,8 +300,9 @@ def _merged(base: Any, over: dict) -> dict:
 
 
 def merge_phase_worlds(data: dict) -> list[tuple[str, str]]:
-    """Complete each phase's partial ``trajectory:`` / ``plant:`` block with the top-level one,
-    in place; problems for keys a phase may not set."""
+    """Complete each phase's partial ``trajectory:`` / ``plant:`` / ``disturbance:`` block with the
+    top-level one, and each entry of its ``references:`` list with the phase's reference, in place;
+    problems for keys a phase may not set."""
     problems = []
     phases = data.get("phases")
     if not isinstance(phases, list):
@@ -317,6 +318,10 @@ def merge_phase_worlds(data: dict) -> list[tuple[str, str]]:
         for block in PHASE_WORLD_BLOCKS:
             if isinstance(phase.get(block), dict):
                 phase[block] = _merged(data.get(block), phase[block])
+        refs = phase.get("references")
+        if isinstance(refs, list):
+            base = phase.get("trajectory", data.get("trajectory"))
+            phase["references"] = [_merged(base, r) if isinstance(r, dict) else r for r in refs]
     return problems
 
 

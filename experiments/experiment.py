@@ -11,6 +11,11 @@ How a run ends (``metrics.json``'s ``status``):
   raised; ``error`` says why, ``failed_at`` where; the failing trial's series up to the fault
   is in ``trace.npz``; ``weights.pt`` gets ``last_trial``, the state after the last finished
   trial. :class:`RunFailed` is raised.
+A disturbed phase (``cfg.disturbance_of(phase)``) runs each trial twice, first without the
+torque from the same learner state, which is then restored: the twin is what the disturbance
+metrics compare against (:func:`experiments.metrics.disturbance_metrics`). A phase with
+``restart_learner`` puts the learner back to its state at the start of the run first.
+
 - ``interrupted``: SIGINT (KeyboardInterrupt) or, with ``handle_signals``, SIGTERM; the trial in
   progress (or the figures) is dropped, everything finished is written (``weights.pt`` gets
   ``last_trial``) and :class:`RunInterrupted` is raised. ``run_experiment(..., resume=True)``
@@ -110,9 +115,13 @@ def _run_locked(cfg: Config, run: RunDir, config_path: str, progress: bool, resu
                 phase = cfg.phases[pi]
                 for trial in range(start_trial if pi == start_phase else 0, phase.trials):
                     bar.set_description(f"{phase.name} {trial + 1}/{phase.trials}")
-                    result = run_trial(cfg, phase, arms[cfg.plant_of(phase)], pd, learner, trial=trial)
+                    if trial == 0 and phase.restart_learner:
+                        record.restart_learner()
+                    arm = arms[cfg.plant_of(phase)]
+                    twin = _undisturbed_twin(cfg, phase, arm, pd, learner, trial)
+                    result = run_trial(cfg, phase, arm, pd, learner, trial=trial)
                     with guard.protected():  # a signal waits until the trial is all written
-                        m = record.record_trial(pi, trial, result)
+                        m = record.record_trial(pi, trial, result, undisturbed=twin)
                     bar.set_postfix(rmse_deg=f"{m['rmse_deg']:.3f}")
                     bar.update(1)
             return record.finish()
@@ -137,3 +146,17 @@ def _run_locked(cfg: Config, run: RunDir, config_path: str, progress: bool, resu
         raise RunFailed(message, run.path, record.metrics) from err
     finally:
         bar.close()
+
+
+def _undisturbed_twin(cfg: Config, phase, arm, pd, learner, trial: int):
+    """For a disturbed phase: the same trial without the disturbance, run first from the same
+    learner state (its weights, internal state and random streams), which is then put back, so the
+    disturbed trial differs from its twin by the torque alone. None for an undisturbed phase."""
+    if not cfg.disturbance_of(phase).active:
+        return None
+    runs_learner = phase.controller != "pd"
+    saved = learner.state_dict() if runs_learner else None
+    twin = run_trial(cfg, phase, arm, pd, learner, trial=trial, undisturbed=True)
+    if runs_learner:
+        learner.load_state_dict(saved)
+    return twin

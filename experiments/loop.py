@@ -7,9 +7,10 @@ At tick k (time t = k * dt into the trial)::
     u_pd        = PD(q_d, q)                          (computed every tick; applied in pd, pd+ff)
     e_teach     = teaching signal (dimensionless)     (when the learner runs)
     u_ff        = learner.step((q_d, qdot_d), (q, qdot), e_teach, u_pd)   (modes pd+ff, ff)
-    arm.tick(u_fb + u_ff)                             valves, chambers, muscles, joint
+    arm.tick(u_fb + u_ff, tau_ext(t))                 valves, chambers, muscles, joint
 
-with u_fb = u_pd in modes pd and pd+ff and 0 in ff. The tracking error of tick k is
+with u_fb = u_pd in modes pd and pd+ff and 0 in ff, and tau_ext the phase's disturbance
+(:class:`plant.Disturbance`, an external joint torque; 0 for none). The tracking error of tick k is
 q_d(t) - q(t). The learner is any feed-forward learner of :mod:`experiments.feedforward`; the loop
 calls ``start_trial`` before the first tick and ``end_trial`` after the last one of a finished
 trial, and never asks which learner it has. Sensorimotor delays live in the learner (ring
@@ -107,10 +108,13 @@ def teaching_signal(teaching: Teaching, e_angle: float, e_velocity: float, u_fb:
     return u_fb / teaching.pd_output_scale_pa
 
 
-def run_trial(cfg: Config, phase: Phase, arm, pd, learner, trial: int = 0) -> TrialResult:
-    """Run one trial of ``phase`` on its reference (``cfg.trajectory_of(phase)``); ``arm`` must be
-    a plant of ``cfg.plant_of(phase)``. The plant and PD are reset first, and the learner (not
-    what it learned) unless ``phase.reset_cerebellum`` is false.
+def run_trial(cfg: Config, phase: Phase, arm, pd, learner, trial: int = 0, *,
+              undisturbed: bool = False) -> TrialResult:
+    """Run trial ``trial`` of ``phase`` on its reference (``cfg.trajectory_of(phase, trial)``) under
+    its disturbance (``cfg.disturbance_of(phase)``, none if ``undisturbed``); ``arm`` must be a
+    plant of ``cfg.plant_of(phase)``. The plant and PD are reset first, and the learner (not
+    what it learned) unless ``phase.reset_cerebellum`` is false. A disturbed trial's series also
+    hold ``disturbance_n_m``, the torque of each tick.
 
     ``learner``: the feed-forward learner (:mod:`experiments.feedforward`), or None where the
     phase's controller is ``pd``. Raises :class:`TrialFailed` (naming the phase, trial number
@@ -119,7 +123,10 @@ def run_trial(cfg: Config, phase: Phase, arm, pd, learner, trial: int = 0) -> Tr
     """
     steps = cfg.steps_of(phase)
     dt_s = cfg.dt_s
-    traj = cfg.trajectory_of(phase)
+    traj = cfg.trajectory_of(phase, trial)
+    disturbance = cfg.disturbance_of(phase)
+    disturbed = disturbance.active and not undisturbed
+    torques = disturbance.series(steps, dt_s) if disturbed else np.zeros(steps)
     teach = cfg.teaching
     use_pd = phase.controller in ("pd", "pd+ff")
     use_ff = phase.controller in ("pd+ff", "ff")
@@ -170,7 +177,7 @@ def run_trial(cfg: Config, phase: Phase, arm, pd, learner, trial: int = 0) -> Tr
                         raster[name][k] = spikes
             u_fb = u_pd if use_pd else 0.0
             pressures = arm.pressures_gauge_pa
-            tick(u_fb + u_ff)
+            tick(u_fb + u_ff, torques[k])
             # set points are those the tick just used: stored with this tick's command
             record(k, t, qd, q, qdot, u_fb, u_ff, pressures, arm.setpoints_gauge_pa, e_teach)
     except PlantDivergedError as err:
@@ -179,7 +186,10 @@ def run_trial(cfg: Config, phase: Phase, arm, pd, learner, trial: int = 0) -> Tr
         raise _failed(phase, trial, t, k, trace, raster, f"{err}; plant state: {_plant_state(arm)}") from None
     if use_ff:
         learner.end_trial()
-    return TrialResult(series=trace.series(), raster=raster)
+    series = trace.series()
+    if disturbed:
+        series["disturbance_n_m"] = torques.astype(np.float32)
+    return TrialResult(series=series, raster=raster)
 
 
 class _NonFinite(Exception):

@@ -7,6 +7,14 @@ desired one's and its phase lag [ms]: both series are fitted by least squares wi
 ``atan2(b, a)``, and the lag ``(phase_desired - phase_measured) / (2 pi f)`` wrapped to half a period
 (> 0: the arm is late).
 
+For a disturbed trial (an external torque from ``start_s`` on, :class:`plant.Disturbance`), the
+deviation ``d(t)`` is the measured angle minus that of the same controller's undisturbed twin
+trial (same learner state and random streams, :mod:`experiments.experiment`), so it is the
+disturbance's effect alone, whatever the tracking error: ``peak_deviation_deg`` is max |d| from
+the onset on, ``recovery_s`` the time from the onset until |d| stays within
+:data:`RECOVERY_BAND_DEG` for the rest of the trial (0 if it never left it; null if it is still
+outside at the trial's end).
+
 ``summary`` follows DESIGN.md: for each controller, the last trial of the last phase with
 learning off that uses it; null where no such phase ran.
 """
@@ -44,6 +52,28 @@ def fundamental_metrics(time_s: np.ndarray, desired_deg: np.ndarray, measured_de
     period = 1.0 / frequency_hz
     lag = (lag + period / 2) % period - period / 2
     return {"phase_lag_ms": float(lag * 1e3), "amplitude_ratio": float(np.hypot(a_m, b_m) / amp_d) if amp_d else None}
+
+
+RECOVERY_BAND_DEG = 0.5  #: [deg] "back": the deviation from the undisturbed trial within this
+
+
+def disturbance_metrics(time_s: np.ndarray, measured_deg: np.ndarray, undisturbed_deg: np.ndarray,
+                        onset_s: float, band_deg: float = RECOVERY_BAND_DEG) -> dict[str, float | None]:
+    """Peak deviation [deg] from the undisturbed twin after ``onset_s`` and the recovery time [s]."""
+    t = np.asarray(time_s, dtype=np.float64)
+    d = np.abs(np.asarray(measured_deg, dtype=np.float64) - np.asarray(undisturbed_deg, dtype=np.float64))
+    after = t >= onset_s - 1e-9
+    if not after.any():
+        return {"peak_deviation_deg": 0.0, "recovery_s": 0.0}
+    t, d = t[after], d[after]
+    outside = np.flatnonzero(d > band_deg)
+    if outside.size == 0:
+        recovery = 0.0
+    elif outside[-1] == d.size - 1:
+        recovery = None  # not back by the end of the trial
+    else:
+        recovery = float(t[outside[-1] + 1] - t[0])
+    return {"peak_deviation_deg": float(d.max()), "recovery_s": recovery}
 
 
 def summarize(phases: tuple[Phase, ...], results: dict[str, dict]) -> dict[str, float | None]:

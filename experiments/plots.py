@@ -8,6 +8,7 @@
 - what the learner learned, drawn from what its state holds: ``weights.png``, the SNN's GR->PK
   weight matrix before and after learning; ``filter_weights.png``, the adaptive filter's weights
   per basis signal; ``ilc_command.png``, ILC's stored command over the trial after each phase.
+- ``protocol.png``: a protocol's figure (:mod:`experiments.protocol_plots`).
 - ``pressures_commands.png``: both muscle pressures (and set points) and the PD and
   feed-forward command components over a PD + learner trial.
 """
@@ -25,6 +26,7 @@ import numpy as np  # noqa: E402
 from . import atomic  # noqa: E402
 from .config import Config  # noqa: E402
 from .feedforward import LABELS  # noqa: E402
+from .protocol_plots import protocol_figure  # noqa: E402
 from .rundir import INITIAL_KEY, RunDir  # noqa: E402
 
 
@@ -238,6 +240,7 @@ def make_all(cfg: Config, run: RunDir, metrics: dict, traces: dict, weights_by_p
         (filter_weights, "filter_weights.png", (weights_by_phase,)),
         (ilc_command, "ilc_command.png", (cfg, weights_by_phase)),
         (pressures_commands, "pressures_commands.png", (cfg, traces)),
+        (protocol_figure, "protocol.png", (cfg, metrics, traces)),
     ):
         if fn(*args, run.figure(name)):
             made.append(run.figure(name))

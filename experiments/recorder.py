@@ -29,7 +29,8 @@ import numpy as np
 from .config import Config
 from .configfile import dump_config
 from .loop import TrialFailed, TrialResult
-from .metrics import TRIAL_METRICS, fundamental_metrics, summarize, trial_metrics
+from .metrics import TRIAL_METRICS, disturbance_metrics, fundamental_metrics, summarize, trial_metrics
+from .protocols import protocol_summary
 from .rundir import INITIAL_KEY, LAST_TRIAL_KEY, RunDir, RunDirError
 
 
@@ -134,8 +135,14 @@ class Recorder:
         return {"simulated_s": self.simulated_s, "wall_s": wall,
                 "realtime_factor": self.simulated_s / wall if wall > 0 else None}
 
-    def record_trial(self, phase_index: int, trial: int, result: TrialResult) -> dict:
-        """Keep and write a finished trial; returns its metrics."""
+    def restart_learner(self) -> None:
+        """Put the learner back to its state at the start of the run (a phase's ``restart_learner``)."""
+        self.learner.load_state_dict(self.weights[INITIAL_KEY])
+
+    def record_trial(self, phase_index: int, trial: int, result: TrialResult,
+                     undisturbed: TrialResult | None = None) -> dict:
+        """Keep and write a finished trial; returns its metrics. ``undisturbed``: a disturbed trial's
+        twin without the torque (its measured angle is kept as the series ``undisturbed_deg``)."""
         cfg = self.cfg
         phase = cfg.phases[phase_index]
         pm = self.metrics["phases"].setdefault(
@@ -144,12 +151,19 @@ class Recorder:
         m = trial_metrics(s["desired_deg"], s["measured_deg"])
         for key in TRIAL_METRICS:
             pm[key].append(m[key])
-        f = cfg.trajectory_of(phase).fundamental_hz
+        traj = cfg.trajectory_of(phase, trial)
+        f = traj.fundamental_hz
         if f is not None:  # a periodic reference: lag and amplitude at its fundamental
             for key, value in fundamental_metrics(s["time_s"], s["desired_deg"], s["measured_deg"], f).items():
                 pm.setdefault(key, []).append(value)
+        if undisturbed is not None:
+            dist = cfg.disturbance_of(phase)
+            s["undisturbed_deg"] = undisturbed.series["measured_deg"]
+            for key, value in disturbance_metrics(s["time_s"], s["measured_deg"], s["undisturbed_deg"],
+                                                  dist.start_s).items():
+                pm.setdefault(key, []).append(value)
         end_of_phase = trial == phase.trials - 1
-        self.simulated_s += cfg.trajectory_of(phase).duration_s
+        self.simulated_s += traj.duration_s
         new_trace = cfg.recording.trace_all_trials or end_of_phase
         if new_trace:
             RunDir.add_trial(self.traces, phase.name, trial, result.series, result.raster)
@@ -206,6 +220,9 @@ class Recorder:
         from . import plots
 
         timing = self.timing()  # the simulation's, without the figures
+        summary = protocol_summary(self.cfg, self.metrics)
+        if summary is not None:
+            self.metrics["protocol"] = summary
         plots.make_all(self.cfg, self.run, self.metrics, self.traces, self.weights)
         if self.weights:
             self.run.write_weights(self.weights)  # without a stale last_trial entry

@@ -63,6 +63,9 @@ def summary_table(metrics: dict) -> str:
     if t.get("realtime_factor"):
         lines.append(f"simulated {t['simulated_s']:.1f} s in {t['wall_s']:.1f} s wall ({t['realtime_factor']:.2f}x "
                      "real time)")
+    from .protocols import protocol_lines  # not at the top: --help imports nothing heavy
+
+    lines.extend(protocol_lines(metrics.get("protocol")))
     lines.extend(rising_curves(metrics))
     return "\n".join(lines)
 

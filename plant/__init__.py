@@ -4,6 +4,7 @@
 """
 import gymnasium as _gymnasium
 
+from plant.disturbance import Disturbance
 from plant.errors import ParameterError, PlantDivergedError
 from plant.pd import PDController, PDParams
 from plant.system import PamArm, PlantParams, step
@@ -13,5 +14,5 @@ if "PamArm-v0" not in _gymnasium.registry:
     _gymnasium.register(id="PamArm-v0", entry_point="plant.env:PamArmEnv",
                         max_episode_steps=10_000)
 
-__all__ = ["ParameterError", "PlantDivergedError", "PDController", "PDParams", "PamArm",
+__all__ = ["Disturbance", "ParameterError", "PlantDivergedError", "PDController", "PDParams", "PamArm",
            "PlantParams", "Trajectory", "step"]

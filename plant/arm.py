@@ -17,8 +17,10 @@ joint), plus an optional point payload at the tip::
 Equation of motion, the plane of motion inclined by ``beta`` to the horizontal (``beta = pi/2``:
 vertical plane, ``theta = 0`` hanging down; ``beta = 0``: horizontal plane, no gravity torque)::
 
-    J theta'' = r (F1 - F2) - c theta' - tau_c tanh(theta' / w) - m g l_c sin(beta) sin(theta)
+    J theta'' = r (F1 - F2) + tau_ext - c theta' - tau_c tanh(theta' / w) - m g l_c sin(beta) sin(theta)
                 + tau_stop
+
+``tau_ext`` is an external torque on the joint (a disturbance, :mod:`plant.disturbance`; 0 by default).
 
 End stops at ``|theta| = theta_max``: a stiff spring-damper acting only while penetrating,
 ``tau_stop = -k_s (theta - theta_max) - c_s theta'`` beyond the upper stop (mirrored below).
@@ -123,9 +125,9 @@ class ArmParams:
 def joint_acceleration(angle_rad, velocity_rad_s, force1_n, force2_n, pulley_radius_m,
                        inertia_kg_m2, gravity_torque_amplitude_n_m, viscous_friction_n_m_s_rad,
                        coulomb_friction_n_m, coulomb_smoothing_rad_s, angle_limit_rad,
-                       end_stop_stiffness_n_m_rad, end_stop_damping_n_m_s_rad):
-    """``theta''`` [rad/s^2] from the muscle forces (see the module docstring)."""
-    torque = (pulley_radius_m * (force1_n - force2_n)
+                       end_stop_stiffness_n_m_rad, end_stop_damping_n_m_s_rad, external_torque_n_m):
+    """``theta''`` [rad/s^2] from the muscle forces and an external torque (see the module docstring)."""
+    torque = (pulley_radius_m * (force1_n - force2_n) + external_torque_n_m
               - viscous_friction_n_m_s_rad * velocity_rad_s
               - coulomb_friction_n_m * math.tanh(velocity_rad_s / coulomb_smoothing_rad_s)
               - gravity_torque_amplitude_n_m * math.sin(angle_rad))

@@ -9,7 +9,7 @@ One control tick of length ``dt`` (1 ms by default)::
               valve openings  y' = (command - y) / tau_switch
               chambers        p' = (n R T / V) mdot - (n p / V) dV/dt     (ISO 6358 mdot)
               muscles         F = Tondu-Lopez force (+ damping), V = Chou-Hannaford volume
-              arm             J theta'' = r (F1 - F2) - friction - gravity + end stops
+              arm             J theta'' = r (F1 - F2) + tau_ext - friction - gravity + end stops
 
 The state is a flat float64 vector (names in :data:`STATE_NAMES`); the parameters are packed
 once from the frozen :class:`PlantParams` into a float64 vector (:func:`pack_params`). The tick
@@ -129,10 +129,11 @@ def initial_state(params: PlantParams, angle_rad: float = 0.0) -> np.ndarray:
 
 
 @numba.njit(cache=True)
-def vector_field(x, command1, command2, p, out):
+def vector_field(x, command1, command2, p, out, torque_n_m):
     """Time derivative of the integrated state ``x`` (angle ... exhaust2_opening) into ``out``.
 
-    ``command1``, ``command2`` are the valve commands (+1 fill, 0 hold, -1 exhaust).
+    ``command1``, ``command2`` are the valve commands (+1 fill, 0 hold, -1 exhaust);
+    ``torque_n_m`` the external joint torque [N m].
     """
     angle = x[0]
     velocity = x[1]
@@ -151,7 +152,7 @@ def vector_field(x, command1, command2, p, out):
     out[0] = velocity
     out[1] = joint_acceleration(angle, velocity, force1, force2, p[P_PULLEY], p[P_J], p[P_GRAV],
                                 p[P_VISC], p[P_COUL], p[P_COUL_W], p[P_LIMIT], p[P_STOP_K],
-                                p[P_STOP_C])
+                                p[P_STOP_C], torque_n_m)
     supply = p[P_SUPPLY_ABS]
     temperature = p[P_T]
     for j in range(2):
@@ -173,9 +174,10 @@ def vector_field(x, command1, command2, p, out):
 
 
 @numba.njit(cache=True)
-def tick_kernel(state, command_pa, p, dt):
+def tick_kernel(state, command_pa, p, dt, torque_n_m):
     """Advance ``state`` in place by one control tick of ``dt`` [s] under the pressure
-    difference ``command_pa`` [Pa]; return True while every entry stays finite."""
+    difference ``command_pa`` [Pa] and the external joint torque ``torque_n_m`` [N m] (held over
+    the tick); return True while every entry stays finite."""
     supply_gauge = p[P_SUPPLY_ABS] - p[P_ATM]
     sp1 = min(max(p[P_P0] + command_pa, 0.0), supply_gauge)
     sp2 = min(max(p[P_P0] - command_pa, 0.0), supply_gauge)
@@ -218,20 +220,20 @@ def tick_kernel(state, command_pa, p, dt):
             c1 = bang_bang_command(e1, p[P_DEADBAND])
             c2 = bang_bang_command(e2, p[P_DEADBAND])
         if p[P_METHOD] == 0.0:
-            vector_field(x, c1, c2, p, k1)
+            vector_field(x, c1, c2, p, k1, torque_n_m)
             for j in range(N_ODE):
                 tmp[j] = x[j] + 0.5 * h * k1[j]
-            vector_field(tmp, c1, c2, p, k2)
+            vector_field(tmp, c1, c2, p, k2, torque_n_m)
             for j in range(N_ODE):
                 tmp[j] = x[j] + 0.5 * h * k2[j]
-            vector_field(tmp, c1, c2, p, k3)
+            vector_field(tmp, c1, c2, p, k3, torque_n_m)
             for j in range(N_ODE):
                 tmp[j] = x[j] + h * k3[j]
-            vector_field(tmp, c1, c2, p, k4)
+            vector_field(tmp, c1, c2, p, k4, torque_n_m)
             for j in range(N_ODE):
                 x[j] = x[j] + (h / 6.0) * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
         else:
-            vector_field(x, c1, c2, p, k1)
+            vector_field(x, c1, c2, p, k1, torque_n_m)
             for j in range(N_ODE):
                 x[j] = x[j] + h * k1[j]
     state[ODE_START:ODE_STOP] = x
@@ -293,7 +295,8 @@ def _diverged(state: np.ndarray) -> PlantDivergedError:
         f"plant state stopped being finite at t = {state[S_TIME]:.6f} s: {values}")
 
 
-def step(state: np.ndarray, command_pa: float, params: PlantParams, dt: float) -> np.ndarray:
+def step(state: np.ndarray, command_pa: float, params: PlantParams, dt: float,
+         torque_n_m: float = 0.0) -> np.ndarray:
     """Pure one-tick step: ``state`` is not modified, the next state is returned.
 
     Parameters
@@ -306,6 +309,8 @@ def step(state: np.ndarray, command_pa: float, params: PlantParams, dt: float) -
         Plant parameters (packed on every call: use :class:`PamArm` in loops).
     dt : float
         Control tick [s].
+    torque_n_m : float
+        External joint torque [N m] held over the tick (:mod:`plant.disturbance`).
 
     Returns
     -------
@@ -318,7 +323,7 @@ def step(state: np.ndarray, command_pa: float, params: PlantParams, dt: float) -
         If an entry of the new state is not finite.
     """
     new_state = np.array(state, dtype=np.float64, copy=True)
-    if not tick_kernel(new_state, float(command_pa), pack_params(params), _check_dt(dt)):
+    if not tick_kernel(new_state, float(command_pa), pack_params(params), _check_dt(dt), float(torque_n_m)):
         raise _diverged(new_state)
     return new_state
 
@@ -361,15 +366,16 @@ class PamArm:
         """Start at rest at ``angle_rad``, pressures at the P0 set points, time zero."""
         self._state = initial_state(self.params, float(angle_rad))
 
-    def tick(self, pressure_difference_pa: float) -> None:
-        """Advance one control tick under the pressure difference u [Pa].
+    def tick(self, pressure_difference_pa: float, torque_n_m: float = 0.0) -> None:
+        """Advance one control tick under the pressure difference u [Pa] and an external joint
+        torque [N m] (a disturbance, :mod:`plant.disturbance`) held over the tick.
 
         Raises
         ------
         PlantDivergedError
             If the state stops being finite (the message names the time and the state).
         """
-        if not tick_kernel(self._state, float(pressure_difference_pa), self._packed, self.dt_s):
+        if not tick_kernel(self._state, float(pressure_difference_pa), self._packed, self.dt_s, float(torque_n_m)):
             raise _diverged(self._state)
 
     @property

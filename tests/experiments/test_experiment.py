@@ -27,12 +27,12 @@ def _diverge_at(monkeypatch, tick_number: int):
     real = plant.system.tick_kernel
     count = {"n": 0}
 
-    def tick_kernel(state, command_pa, p, dt):
+    def tick_kernel(state, command_pa, p, dt, torque_n_m):
         count["n"] += 1
         if count["n"] == tick_number:
             state[plant.system.S_VELOCITY] = math.nan
             return False
-        return real(state, command_pa, p, dt)
+        return real(state, command_pa, p, dt, torque_n_m)
 
     monkeypatch.setattr(plant.system, "tick_kernel", tick_kernel)
 

@@ -53,11 +53,11 @@ def test_one_kernel_substep_is_rk4_step_on_the_plant_vector_field():
 
     def field(t, x):
         out = np.empty(N_ODE)
-        vector_field(x, 1.0, -1.0, packed, out)
+        vector_field(x, 1.0, -1.0, packed, out, 0.0)
         return out
 
     expected = rk4_step(field, 0.0, state[ODE_START:ODE_STOP].copy(), dt)
-    tick_kernel(state, command_pa, packed, dt)
+    tick_kernel(state, command_pa, packed, dt, 0.0)
     np.testing.assert_allclose(state[ODE_START:ODE_STOP], expected, rtol=1e-13, atol=1e-13)
     assert tuple(state[[9, 10]]) == (1.0, -1.0)
 

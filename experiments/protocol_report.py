@@ -1,0 +1,144 @@
+"""A protocol's numbers over a sweep: per learner, the mean over seeds and each seed's value.
+
+    python -m experiments.protocol_report SWEEP_DIR [--by feedforward] [--markdown]
+
+``SWEEP_DIR`` is a sweep's directory of runs of one protocol config (for example
+``configs/sweeps/protocol_payload.yaml``: the protocol for every learner and seeds 0-4). For every
+finished run it reads ``metrics.json``'s ``protocol`` block (:mod:`experiments.protocols`) and
+prints, per value of ``--by`` (a dotted key of the resolved config):
+
+- adaptation: PD alone on the changed world, the ratio to it of the first changed trial and the
+  best of the first ten, the trials to the target ratio, the re-adaptation trials, the level
+  from scratch, the after-effect and the washout trials;
+- generalize: per reference, PD + learner / PD and the learner alone / PD;
+- disturbance: per disturbed phase, the peak deviation [deg] and the recovery time [s]
+  ("not back": still outside the band at the trial's end).
+
+Reads only the run directories; runs nothing.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from .rundir import RunDir, RunDirError
+
+
+def _label(run: RunDir, by: str) -> str:
+    data = run.read_config_data() or {}
+    value = data
+    for part in by.split("."):
+        value = value.get(part) if isinstance(value, dict) else None
+    return str(value)
+
+
+def collect(sweep_dir: Path, by: str = "feedforward") -> dict[str, list[dict]]:
+    """``label -> [protocol block per finished run, with its seed]``, labels in first-seen order."""
+    out: dict[str, list[dict]] = {}
+    for path in sorted(p for p in Path(sweep_dir).iterdir() if p.is_dir()):
+        run = RunDir(path)
+        try:
+            metrics = run.read_metrics()
+        except RunDirError:
+            continue
+        if not metrics or metrics.get("status") != "finished" or not metrics.get("protocol"):
+            continue
+        out.setdefault(_label(run, by), []).append({**metrics["protocol"], "seed": metrics["seed"]})
+    for rows in out.values():
+        rows.sort(key=lambda r: r["seed"])
+    return out
+
+
+def _cell(values: list, digits: int = 3) -> str:
+    """``mean (v0, v1, ...)``; a None among them is shown as '-' and left out of the mean."""
+    shown = ["-" if v is None else f"{v:.{digits}f}" for v in values]
+    real = [v for v in values if v is not None]
+    mean = f"{np.mean(real):.{digits}f}" if real else "-"
+    missing = f", {len(values) - len(real)} none" if len(real) < len(values) else ""
+    return f"{mean} ({', '.join(shown)}{missing})"
+
+
+def _adaptation_rows(label: str, runs: list[dict]) -> list[tuple[str, ...]]:
+    def best10(r):
+        return min(r["change_ratio_to_pd"][:10]) if r["change_ratio_to_pd"] else None
+
+    def scratch_ratio(r):
+        ok = r["scratch_rmse_deg"] is not None and r["pd_change_rmse_deg"]
+        return r["scratch_rmse_deg"] / r["pd_change_rmse_deg"] if ok else None
+
+    def first(r):
+        return r["change_ratio_to_pd"][0] if r["change_ratio_to_pd"] else None
+
+    cols = (("PD changed [deg]", lambda r: r["pd_change_rmse_deg"], 3), ("first changed / PD", first, 3),
+            ("best of 10 / PD", best10, 3), ("trials to target", lambda r: r["trials_to_target_ratio"], 0),
+            ("re-adaptation trials", lambda r: r["readaptation_trials"], 0),
+            ("scratch / PD", scratch_ratio, 3), ("after-effect", lambda r: r["after_effect"], 2),
+            ("washout trials", lambda r: r["washout_trials"], 0))
+    return [(label, name, _cell([fn(r) for r in runs], d)) for name, fn, d in cols]
+
+
+def _generalize_rows(label: str, runs: list[dict]) -> list[tuple[str, ...]]:
+    rows = []
+    for i, ref in enumerate(runs[0]["references"]):
+        tag = ref["reference"] + (" (trained)" if ref["trained"] else "")
+        for key, name in (("ratio_pd_ff_to_pd", "PD + learner / PD"), ("ratio_ff_to_pd", "learner alone / PD")):
+            rows.append((label, f"{tag}: {name}", _cell([r["references"][i][key] for r in runs])))
+    return rows
+
+
+def _disturbance_rows(label: str, runs: list[dict]) -> list[tuple[str, ...]]:
+    rows = []
+    for i, ph in enumerate(runs[0]["phases"]):
+        tag = f"{ph['phase']} ({ph['controller']}, {ph['kind']} {ph['torque_n_m']:g} N m)"
+        rows.append((label, f"{tag}: peak deviation [deg]", _cell([r["phases"][i]["peak_deviation_deg"] for r in runs])))
+        rec = [r["phases"][i]["recovery_s"] for r in runs]
+        rows.append((label, f"{tag}: recovery [s]", _cell(rec)))
+    return rows
+
+
+def report_rows(collected: dict[str, list[dict]]) -> list[tuple[str, str, str]]:
+    """(label, quantity, 'mean (per seed)') rows for every label's runs."""
+    out = []
+    for label, runs in collected.items():
+        kind = runs[0]["kind"]
+        fn = {"adaptation": _adaptation_rows, "generalize": _generalize_rows, "disturbance": _disturbance_rows}[kind]
+        out += fn(f"{label} (seeds {', '.join(str(r['seed']) for r in runs)})", runs)
+    return out
+
+
+def format_rows(rows: list[tuple[str, str, str]], markdown: bool) -> str:
+    head = ("learner", "quantity", "mean (per seed)")
+    if markdown:
+        lines = ["| " + " | ".join(head) + " |", "| --- | --- | --- |"]
+        return "\n".join(lines + ["| " + " | ".join(r) + " |" for r in rows])
+    widths = [max(len(r[i]) for r in [head, *rows]) for i in range(3)]
+    return "\n".join("  ".join(c.ljust(w) for c, w in zip(r, widths)) for r in [head, *rows])
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m experiments.protocol_report", description=__doc__.split("\n")[0])
+    parser.add_argument("sweep_dir", type=Path, help="a sweep's directory (holding one run directory per run)")
+    parser.add_argument("--by", default="feedforward", help="dotted config key to group by (default feedforward)")
+    parser.add_argument("--markdown", action="store_true", help="a markdown table")
+    args = parser.parse_args(argv)
+    if not args.sweep_dir.is_dir():
+        print(f"error: {args.sweep_dir}: not a directory", file=sys.stderr)
+        return 2
+    collected = collect(args.sweep_dir, args.by)
+    if not collected:
+        print(f"error: {args.sweep_dir}: no finished run with a protocol summary", file=sys.stderr)
+        return 1
+    kinds = {runs[0]["kind"] for runs in collected.values()}
+    if len(kinds) > 1:
+        print(f"error: {args.sweep_dir}: runs of different protocols ({', '.join(sorted(kinds))})", file=sys.stderr)
+        return 2
+    print(format_rows(report_rows(collected), args.markdown))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

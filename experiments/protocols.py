@@ -1,0 +1,233 @@
+"""Protocols: what a run's phases measure together, summarised (``metrics.json``'s ``protocol``).
+
+A protocol is a config whose phases are laid out for one question, and a ``protocol:`` block that
+says which question and which phases play which role (docs/protocols.md has each one's layout,
+sources and reading). The summary is computed from the phases' metrics when the run finishes,
+printed by ``python -m experiments.run`` and drawn as ``figures/protocol.png``
+(:mod:`experiments.protocol_plots`). Kinds:
+
+``adaptation`` (``configs/protocols/payload.yaml``; Casellato et al. 2014, PLoS ONE 9:e112265;
+Luque et al. 2011): a learner trained on one world (``before``), the world changed for a block
+of trials with learning on (``change``), then put back (``after``); ``scratch`` is the same
+learner trained from its initial state on the changed world (a phase with ``restart_learner``).
+PD alone on a world is the last trial of a ``pd`` phase on the same reference and plant.
+
+- ``readaptation_trials``: the first trial of ``change`` (counted from 1) with an RMSE at or
+  below ``band`` times the last RMSE of ``scratch``; null if none;
+- ``change_ratio_to_pd``: each ``change`` trial's RMSE over PD alone on the changed world, and
+  ``trials_to_target_ratio`` the first trial at or below ``target_ratio`` of it;
+- ``after_effect``: the first ``after`` trial's RMSE over the last ``before`` one (the
+  pre-change RMSE); ``washout_trials``: the first ``after`` trial at or below ``band`` times it.
+
+``generalize`` (Tolu et al. 2013; Antonietti et al. 2019): for every reference (and plant) a
+learning-off phase ran on, the last RMSE of PD, PD + learner and the learner alone there, and the
+two ratios to PD on that same reference; ``trained`` marks a reference a learning phase used.
+
+``disturbance``: for every disturbed phase, its controller, the torque, the peak deviation from
+the undisturbed twin and the recovery time (:func:`experiments.metrics.disturbance_metrics`) of
+its last trial.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal
+
+from plant.errors import ParameterError
+
+__all__ = ["Protocol", "protocol_problems", "protocol_summary", "protocol_lines", "describe_reference"]
+
+ROLES = ("before", "change", "after", "scratch")
+
+
+@dataclass(frozen=True)
+class Protocol:
+    """Which protocol a run is, and the phases of its roles (see the module docstring)."""
+
+    kind: Literal["none", "adaptation", "generalize", "disturbance"] = "none"
+    before: str = ""  #: adaptation: the phase trained on the first world
+    change: str = ""  #: adaptation: the phase on the changed world, learning on
+    after: str = ""  #: adaptation: the phase back on the first world, learning on
+    scratch: str = ""  #: adaptation: the changed world from the learner's initial state
+    band: float = 1.2  #: [-] "within" an RMSE: at or below this multiple of it
+    target_ratio: float = 0.2  #: [-] adaptation: the ratio to PD on the changed world to reach
+
+    def __post_init__(self):
+        p = []
+        for name in ("band", "target_ratio"):
+            value = getattr(self, name)
+            if not (value == value and 0 < value < float("inf")):
+                p.append((name, f"must be a finite number > 0, got {value!r}"))
+        if p:
+            raise ParameterError(p)
+
+
+def protocol_problems(cfg) -> list[tuple[str, str]]:
+    """The protocol's roles against the config's phases, by dotted key (``protocol.change``)."""
+    proto = cfg.protocol
+    if proto.kind != "adaptation":
+        return [(f"protocol.{r}", f"names a phase of the adaptation protocol, not of {proto.kind!r}")
+                for r in ROLES if getattr(proto, r)]
+    phases = {ph.name: ph for ph in cfg.phases}
+    p = []
+    for role in ROLES:
+        name = getattr(proto, role)
+        if not name:
+            p.append((f"protocol.{role}", "must name a phase of this config"))
+        elif name not in phases:
+            p.append((f"protocol.{role}", f"names no phase: {name!r} (phases: {', '.join(phases)})"))
+        elif phases[name].controller == "pd":
+            p.append((f"protocol.{role}", f"phase {name!r} runs PD alone; this role needs the learner"))
+    if not p and not phases[proto.scratch].restart_learner:
+        p.append(("protocol.scratch", f"phase {proto.scratch!r} must have restart_learner: true (it is the learner "
+                                      "trained from its initial state)"))
+    return p
+
+
+def describe_reference(traj, plant) -> str:
+    """A short label of a reference on a plant: ``sine 0.5 Hz 20 deg``, ``+0.12 kg``."""
+    if traj.kind == "sine":
+        text = f"sine {traj.frequency_hz:g} Hz {traj.amplitude_deg:g} deg"
+    elif traj.kind == "step":
+        text = f"step {traj.amplitude_deg:g} deg"
+    elif traj.kind == "sum_of_sines":
+        text = "sines " + "+".join(f"{a:g}@{f:g}Hz" for a, f in zip(traj.amplitudes_deg, traj.frequencies_hz))
+    else:
+        text = f"smooth random <{traj.frequency_hz:g} Hz {traj.amplitude_deg:g} deg (seed {traj.random_seed})"
+    if traj.offset_deg:
+        text += f" offset {traj.offset_deg:g}"
+    if plant.arm.payload_mass_kg:
+        text += f", +{plant.arm.payload_mass_kg:g} kg"
+    return text
+
+
+def _last(metrics: dict, name: str) -> float | None:
+    pm = metrics["phases"].get(name)
+    return pm["rmse_deg"][-1] if pm and pm["rmse_deg"] else None
+
+
+def _first_at_or_below(values: list[float], limit: float | None) -> int | None:
+    if limit is None:
+        return None
+    return next((i + 1 for i, v in enumerate(values) if v <= limit), None)
+
+
+def _pd_on(cfg, metrics: dict, phase) -> float | None:
+    """PD alone's last RMSE on ``phase``'s reference and plant (a pd phase of the same world)."""
+    world = (cfg.trajectory_of(phase), cfg.plant_of(phase))
+    for ph in cfg.phases:
+        if ph.controller == "pd" and (cfg.trajectory_of(ph), cfg.plant_of(ph)) == world:
+            return _last(metrics, ph.name)
+    return None
+
+
+def _adaptation(cfg, metrics: dict) -> dict:
+    proto = cfg.protocol
+    phases = {ph.name: ph for ph in cfg.phases}
+    change = metrics["phases"].get(proto.change, {}).get("rmse_deg", [])
+    after = metrics["phases"].get(proto.after, {}).get("rmse_deg", [])
+    pre = _last(metrics, proto.before)
+    scratch = _last(metrics, proto.scratch)
+    pd_change = _pd_on(cfg, metrics, phases[proto.change])
+    ratios = [v / pd_change for v in change] if pd_change else []
+    return {
+        "kind": "adaptation",
+        "pd_before_rmse_deg": _pd_on(cfg, metrics, phases[proto.before]),
+        "pd_change_rmse_deg": pd_change,
+        "pre_change_rmse_deg": pre,
+        "scratch_rmse_deg": scratch,
+        "scratch_trials": len(metrics["phases"].get(proto.scratch, {}).get("rmse_deg", [])),
+        "change_rmse_deg": change,
+        "change_ratio_to_pd": ratios,
+        "readaptation_trials": _first_at_or_below(change, None if scratch is None else proto.band * scratch),
+        "trials_to_target_ratio": _first_at_or_below(ratios, proto.target_ratio) if ratios else None,
+        "target_ratio": proto.target_ratio,
+        "after_rmse_deg": after,
+        "after_effect": after[0] / pre if (after and pre) else None,
+        "washout_trials": _first_at_or_below(after, None if pre is None else proto.band * pre),
+        "band": proto.band,
+    }
+
+
+def _generalize(cfg, metrics: dict) -> dict:
+    trained = {(cfg.trajectory_of(ph, i), cfg.plant_of(ph)) for ph in cfg.phases if ph.learning
+               for i in range(len(ph.references or (None,)))}
+    rows: dict = {}
+    for ph in cfg.phases:
+        if ph.learning or ph.references:
+            continue
+        world = (cfg.trajectory_of(ph), cfg.plant_of(ph))
+        row = rows.setdefault(world, {"reference": describe_reference(*world), "trained": world in trained,
+                                      "phases": [], "pd_rmse_deg": None, "pd_ff_rmse_deg": None, "ff_rmse_deg": None})
+        row["phases"].append(ph.name)
+        key = {"pd": "pd_rmse_deg", "pd+ff": "pd_ff_rmse_deg", "ff": "ff_rmse_deg"}[ph.controller]
+        row[key] = _last(metrics, ph.name)
+    out = []
+    for row in rows.values():
+        pd = row["pd_rmse_deg"]
+        row["ratio_pd_ff_to_pd"] = row["pd_ff_rmse_deg"] / pd if (pd and row["pd_ff_rmse_deg"] is not None) else None
+        row["ratio_ff_to_pd"] = row["ff_rmse_deg"] / pd if (pd and row["ff_rmse_deg"] is not None) else None
+        out.append(row)
+    return {"kind": "generalize", "references": out}
+
+
+def _disturbance(cfg, metrics: dict) -> dict:
+    rows = []
+    for ph in cfg.phases:
+        dist = cfg.disturbance_of(ph)
+        pm = metrics["phases"].get(ph.name)
+        if not dist.active or not pm or not pm.get("peak_deviation_deg"):
+            continue
+        rows.append({"phase": ph.name, "controller": ph.controller, "kind": dist.kind, "torque_n_m": dist.torque_n_m,
+                     "start_s": dist.start_s, "duration_s": dist.duration_s if dist.kind == "pulse" else None,
+                     "reference": describe_reference(cfg.trajectory_of(ph), cfg.plant_of(ph)),
+                     "peak_deviation_deg": pm["peak_deviation_deg"][-1], "recovery_s": pm["recovery_s"][-1],
+                     "rmse_deg": pm["rmse_deg"][-1]})
+    return {"kind": "disturbance", "phases": rows}
+
+
+def protocol_summary(cfg, metrics: dict) -> dict | None:
+    """``metrics.json``'s ``protocol`` block for ``cfg.protocol`` (None for kind none)."""
+    kind = cfg.protocol.kind
+    if kind == "none":
+        return None
+    return {"adaptation": _adaptation, "generalize": _generalize, "disturbance": _disturbance}[kind](cfg, metrics)
+
+
+def _f(value, spec: str = ".3f") -> str:
+    return "-" if value is None else format(value, spec)
+
+
+def protocol_lines(summary: dict | None) -> list[str]:
+    """The protocol summary as printed lines (empty for none)."""
+    if not summary:
+        return []
+    kind = summary["kind"]
+    lines = [f"protocol: {kind}"]
+    if kind == "adaptation":
+        s = summary
+        lines += [
+            f"  PD alone: before {_f(s['pd_before_rmse_deg'])} deg, changed {_f(s['pd_change_rmse_deg'])} deg",
+            f"  pre-change RMSE {_f(s['pre_change_rmse_deg'])} deg; from scratch on the changed world after "
+            f"{s['scratch_trials']} trials {_f(s['scratch_rmse_deg'])} deg",
+            "  changed world, ratio to PD per trial: " + " ".join(_f(r, ".2f") for r in s["change_ratio_to_pd"]),
+            f"  re-adaptation trials (<= {s['band']:g}x scratch): {_f(s['readaptation_trials'], 'd')}; "
+            f"trials to <= {s['target_ratio']:g} of PD: {_f(s['trials_to_target_ratio'], 'd')}",
+            f"  after-effect (first trial back / pre-change): {_f(s['after_effect'], '.2f')}; washout trials "
+            f"(<= {s['band']:g}x pre-change): {_f(s['washout_trials'], 'd')}",
+        ]
+    elif kind == "generalize":
+        lines.append(f"  {'reference':<44} {'trained':>7} {'PD':>7} {'PD+FF':>7} {'FF':>7} {'PD+FF/PD':>9} "
+                     f"{'FF/PD':>7}")
+        for r in summary["references"]:
+            lines.append(f"  {r['reference']:<44} {'yes' if r['trained'] else 'no':>7} {_f(r['pd_rmse_deg']):>7} "
+                         f"{_f(r['pd_ff_rmse_deg']):>7} {_f(r['ff_rmse_deg']):>7} {_f(r['ratio_pd_ff_to_pd']):>9} "
+                         f"{_f(r['ratio_ff_to_pd']):>7}")
+    else:
+        lines.append(f"  {'phase':<20} {'controller':<10} {'torque [N m]':>12} {'peak dev [deg]':>14} "
+                     f"{'recovery [s]':>12}")
+        for r in summary["phases"]:
+            rec = "not back" if r["recovery_s"] is None else f"{r['recovery_s']:.3f}"
+            lines.append(f"  {r['phase']:<20} {r['controller']:<10} {r['torque_n_m']:>12g} "
+                         f"{r['peak_deviation_deg']:>14.3f} {rec:>12}")
+    return lines

@@ -1,0 +1,257 @@
+"""Issue 13's pieces: disturbed trials against their twins, reference lists, restarting the learner,
+the protocol summaries, and the bad input a protocol config can hold."""
+
+import math
+
+import numpy as np
+import pytest
+import yaml
+
+from experiments.configfile import load_config
+from experiments.metrics import disturbance_metrics
+from experiments.protocols import protocol_summary
+from experiments.schema import to_plain
+from helpers.runs import REPO, _metrics, _only_run_dir, _run
+
+SHORT_WORLD = """\
+name: proto
+seed: 1
+dt_ms: 1.0
+trajectory: {kind: sine, amplitude_deg: 20.0, frequency_hz: 1.0, duration_s: 0.4}
+pd: {kp: 2.5e+6, kd: 2.0e+4}
+teaching: {signal: pd_output, pd_output_scale_pa: 1.0e+4}
+recording: {raster_window_s: 0.05, trace_all_trials: true}
+"""
+
+
+def _write(tmp_path, text: str):
+    path = tmp_path / "p.yaml"
+    path.write_text(SHORT_WORLD + text)
+    return path
+
+
+def _traces(run_dir):
+    with np.load(run_dir / "trace.npz") as z:
+        return {k: z[k] for k in z.files}
+
+
+# ---------------------------------------------------------------------------- the metric itself
+def test_disturbance_metrics_on_a_hand_made_deviation():
+    t = np.arange(0, 2.0, 1e-3)
+    base = np.sin(2 * np.pi * t) * 20
+    bump = 2.0 * np.exp(-((t - 1.1) / 0.05) ** 2) * (t >= 1.0)  # peak 2 deg at t = 1.1 s
+    m = disturbance_metrics(t, base + bump, base, onset_s=1.0)
+    assert m["peak_deviation_deg"] == pytest.approx(2.0, abs=1e-6)
+    # |bump| > 0.5 while |t - 1.1| < 0.05 sqrt(ln 4): back at 1.1 + 0.0589 s, 0.159 s after the onset
+    assert m["recovery_s"] == pytest.approx(0.1 + 0.05 * math.sqrt(math.log(4.0)), abs=1.5e-3)
+    # never out of the band: 0; still out at the end: None (not back)
+    assert disturbance_metrics(t, base + 0.2 * (t >= 1), base, 1.0)["recovery_s"] == 0.0
+    assert disturbance_metrics(t, base + 0.8 * (t >= 1), base, 1.0)["recovery_s"] is None
+
+
+# ---------------------------------------------------------------------------- disturbed runs
+def test_a_disturbed_trial_differs_from_its_twin_only_after_the_onset_and_pushes_the_right_way(tmp_path, capsys):
+    path = _write(tmp_path, """\
+phases:
+  - {name: train, controller: pd+ff, learning: true, trials: 2}
+  - {name: pdff_pulse, controller: pd+ff, learning: true, trials: 1,
+     disturbance: {kind: pulse, torque_n_m: 1.5, start_s: 0.2, duration_s: 0.1}}
+  - {name: after, controller: pd+ff, learning: false, trials: 1}
+""")
+    status, _, err = _run([path, "--out", tmp_path / "runs"], capsys)
+    assert status == 0, err
+    run_dir = _only_run_dir(tmp_path / "runs")
+    tr = _traces(run_dir)
+    t = tr["pdff_pulse/0/time_s"]
+    dev = tr["pdff_pulse/0/measured_deg"] - tr["pdff_pulse/0/undisturbed_deg"]
+    torque = tr["pdff_pulse/0/disturbance_n_m"]
+    assert np.flatnonzero(torque).tolist() == list(range(200, 300))
+    # the same learner state and random streams: identical until the torque acts (one tick later)
+    assert np.all(dev[t <= 0.2] == 0.0)
+    # a positive torque pushes the arm towards positive angles first
+    first = dev[np.flatnonzero(np.abs(dev) > 0.05)[0]]
+    assert first > 0
+    pm = _metrics(run_dir)["phases"]["pdff_pulse"]
+    assert pm["peak_deviation_deg"][0] == pytest.approx(float(np.abs(dev[t >= 0.2]).max()), rel=1e-6)
+    # the twin is put back: the run goes on from the disturbed trial's state, as without a twin
+    again = _write(tmp_path, """\
+phases:
+  - {name: train, controller: pd+ff, learning: true, trials: 2}
+  - {name: pdff_pulse, controller: pd+ff, learning: true, trials: 1,
+     disturbance: {kind: pulse, torque_n_m: 1.5, start_s: 0.2, duration_s: 0.1}}
+""")
+    status, _, _ = _run([again, "--out", tmp_path / "runs2"], capsys)
+    assert status == 0
+    other = _traces(_only_run_dir(tmp_path / "runs2"))
+    np.testing.assert_array_equal(other["pdff_pulse/0/measured_deg"], tr["pdff_pulse/0/measured_deg"])
+
+
+def test_pd_alone_twin_is_the_undisturbed_pd_trial(tmp_path, capsys):
+    path = _write(tmp_path, """\
+phases:
+  - {name: pd, controller: pd}
+  - {name: pd_step, controller: pd, disturbance: {kind: step, torque_n_m: -1.0, start_s: 0.1}}
+protocol: {kind: disturbance}
+""")
+    status, out, _ = _run([path, "--out", tmp_path / "runs"], capsys)
+    assert status == 0
+    run_dir = _only_run_dir(tmp_path / "runs")
+    tr = _traces(run_dir)
+    np.testing.assert_array_equal(tr["pd_step/0/undisturbed_deg"], tr["pd/0/measured_deg"])
+    m = _metrics(run_dir)
+    (row,) = m["protocol"]["phases"]
+    assert row["phase"] == "pd_step" and row["torque_n_m"] == -1.0
+    # a held step of -1 N m against PD's stiffness: the arm settles below its undisturbed path, by
+    # about tau / (kp * d torque / d u) ... at least some tenths of a degree, and it never comes back
+    dev = tr["pd_step/0/measured_deg"] - tr["pd/0/measured_deg"]
+    assert dev[-50:].mean() < -0.2
+    assert "protocol: disturbance" in out and (run_dir / "figures" / "protocol.png").exists()
+
+
+# ---------------------------------------------------------------------------- reference lists, restart
+def test_a_phase_cycles_its_trials_through_its_references(tmp_path, capsys):
+    path = _write(tmp_path, """\
+phases:
+  - name: mixed
+    controller: pd+ff
+    learning: true
+    trials: 3
+    references: [{frequency_hz: 0.5}, {amplitude_deg: 10.0, phase_deg: 90.0}]
+""")
+    status, _, _ = _run([path, "--out", tmp_path / "runs"], capsys)
+    assert status == 0
+    tr = _traces(_only_run_dir(tmp_path / "runs"))
+    t = tr["mixed/0/time_s"].astype(np.float64)
+    expected = [20 * np.sin(2 * np.pi * 0.5 * t), 10 * np.sin(2 * np.pi * 1.0 * t + np.pi / 2),
+                20 * np.sin(2 * np.pi * 0.5 * t)]
+    for trial, want in enumerate(expected):
+        np.testing.assert_allclose(tr[f"mixed/{trial}/desired_deg"], want, atol=1e-4)
+
+
+def test_restart_learner_gives_the_first_training_trial_again(tmp_path, capsys):
+    path = _write(tmp_path, """\
+phases:
+  - {name: train, controller: pd+ff, learning: true, trials: 3}
+  - {name: again, controller: pd+ff, learning: true, trials: 1, restart_learner: true}
+""")
+    status, _, _ = _run([path, "--out", tmp_path / "runs"], capsys)
+    assert status == 0
+    phases = _metrics(_only_run_dir(tmp_path / "runs"))["phases"]
+    assert phases["again"]["rmse_deg"][0] == phases["train"]["rmse_deg"][0]
+    assert phases["train"]["rmse_deg"][2] != phases["train"]["rmse_deg"][0]
+
+
+# ---------------------------------------------------------------------------- summaries
+def _phase_metrics(rmse: dict) -> dict:
+    return {"phases": {name: {"rmse_deg": list(v)} for name, v in rmse.items()}}
+
+
+def test_adaptation_summary_by_hand(tmp_path):
+    cfg = load_config(_write(tmp_path, """\
+protocol: {kind: adaptation, before: train, change: loaded, after: unloaded, scratch: scratch}
+phases:
+  - {name: pd_nominal, controller: pd}
+  - {name: pd_loaded, controller: pd, plant: {arm: {payload_mass_kg: 0.125}}}
+  - {name: train, controller: pd+ff, learning: true, trials: 3}
+  - {name: loaded, controller: pd+ff, learning: true, trials: 4, plant: {arm: {payload_mass_kg: 0.125}}}
+  - {name: unloaded, controller: pd+ff, learning: true, trials: 3}
+  - {name: scratch, controller: pd+ff, learning: true, trials: 2, restart_learner: true,
+     plant: {arm: {payload_mass_kg: 0.125}}}
+"""))
+    m = _phase_metrics({"pd_nominal": [1.0], "pd_loaded": [2.0], "train": [0.9, 0.5, 0.2],
+                        "loaded": [0.8, 0.5, 0.35, 0.3], "unloaded": [0.4, 0.3, 0.22], "scratch": [1.0, 0.3]})
+    s = protocol_summary(cfg, m)
+    assert s["pd_change_rmse_deg"] == 2.0 and s["pd_before_rmse_deg"] == 1.0
+    assert s["change_ratio_to_pd"] == [0.4, 0.25, 0.175, 0.15]
+    assert s["readaptation_trials"] == 3  # first <= 1.2 * 0.3 = 0.36
+    assert s["trials_to_target_ratio"] == 3  # first ratio <= 0.2
+    assert s["after_effect"] == pytest.approx(2.0)  # 0.4 / 0.2
+    assert s["washout_trials"] == 3  # first <= 0.24
+    assert s["scratch_trials"] == 2
+
+
+def test_generalize_summary_pairs_each_reference_with_pd_on_it(tmp_path):
+    cfg = load_config(_write(tmp_path, """\
+protocol: {kind: generalize}
+phases:
+  - {name: train, controller: pd+ff, learning: true, trials: 2}
+  - {name: pd_a, controller: pd}
+  - {name: pdff_a, controller: pd+ff}
+  - {name: pd_b, controller: pd, trajectory: {frequency_hz: 0.5}}
+  - {name: ff_b, controller: ff, trajectory: {frequency_hz: 0.5}}
+  - {name: pdff_b, controller: pd+ff, trajectory: {frequency_hz: 0.5}}
+"""))
+    m = _phase_metrics({"train": [1, 1], "pd_a": [2.0], "pdff_a": [0.5], "pd_b": [4.0], "ff_b": [6.0], "pdff_b": [1.0]})
+    a, b = protocol_summary(cfg, m)["references"]
+    assert a["trained"] and not b["trained"]
+    assert (a["ratio_pd_ff_to_pd"], a["ratio_ff_to_pd"]) == (0.25, None)
+    assert (b["ratio_pd_ff_to_pd"], b["ratio_ff_to_pd"]) == (0.25, 1.5)
+    assert b["reference"] == "sine 0.5 Hz 20 deg" and b["phases"] == ["pd_b", "ff_b", "pdff_b"]
+
+
+# ---------------------------------------------------------------------------- bad input: exit 2, the key
+@pytest.mark.parametrize("phase, key", [
+    ("{name: b, controller: pd, trajectory: {frequncy_hz: 0.7}}", "phases.1.trajectory.frequncy_hz"),
+    ("{name: b, controller: pd+ff, cerebellum: {sizes: {gr: 400}}}", "phases.1.cerebellum"),
+    ("{name: b, controller: pd, disturbance: {kind: pulse, torque_n_m: 40.0}}", "phases.1.disturbance.torque_n_m"),
+    ("{name: b, controller: pd+ff, references: []}", "phases.1.references"),
+    ("{name: b, controller: pd+ff, references: [{duration_s: 0.4}, {duration_s: 0.8}]}",
+     "phases.1.references.1.duration_s"),
+    ("{name: b, controller: pd, disturbance: {kind: wobble, torque_n_m: 1.0}}", "phases.1.disturbance.kind"),
+])
+def test_bad_phase_blocks_exit_2_naming_the_dotted_key(tmp_path, capsys, phase, key):
+    path = _write(tmp_path, f"phases:\n  - {{name: a, controller: pd}}\n  - {phase}\n")
+    status, _, err = _run([path, "--out", tmp_path / "runs"], capsys)
+    assert status == 2
+    assert f"{key}:" in err, err
+    assert not (tmp_path / "runs").exists() or not any((tmp_path / "runs").iterdir())
+
+
+def test_a_protocol_role_naming_no_phase_exits_2(tmp_path, capsys):
+    path = _write(tmp_path, """\
+protocol: {kind: adaptation, before: a, change: b, after: a, scratch: b}
+phases:
+  - {name: a, controller: pd+ff, learning: true}
+  - {name: b, controller: pd+ff, learning: true}
+""")
+    status, _, err = _run([path, "--out", tmp_path / "runs"], capsys)
+    assert status == 2 and "protocol.scratch:" in err and "restart_learner" in err
+    path.write_text(path.read_text().replace("scratch: b}", "scratch: c}"))
+    status, _, err = _run([path, "--out", tmp_path / "runs"], capsys)
+    assert status == 2 and "protocol.scratch: names no phase: 'c'" in err
+
+
+def test_set_reaches_a_phase_disturbance(tmp_path):
+    from experiments.configfile import load_config as load
+
+    path = _write(tmp_path, "phases:\n  - {name: a, controller: pd, disturbance: {kind: pulse, torque_n_m: 1.0}}\n")
+    cfg = load(path, ["phases.0.disturbance.torque_n_m=-0.5"])
+    assert cfg.disturbance_of(cfg.phases[0]).torque_n_m == -0.5
+    assert cfg.disturbance.kind == "none"
+
+
+# ---------------------------------------------------------------------------- the shipped protocols
+PROTOCOLS = sorted((REPO / "configs" / "protocols").glob("*.yaml"))
+
+
+@pytest.mark.parametrize("path", PROTOCOLS, ids=lambda p: p.name)
+def test_protocol_configs_use_the_main_jobs_model(path):
+    main = to_plain(load_config(REPO / "configs" / "ff_pd.yaml"))
+    cfg = load_config(path)
+    other = to_plain(cfg)
+    for key in ("dt_ms", "trajectory", "plant", "pd", "teaching", "cerebellum", "adaptive_filter", "ilc", "runtime"):
+        assert main[key] == other[key], key
+    assert cfg.protocol.kind != "none"
+    # every world a phase changes keeps what it does not write
+    for ph in cfg.phases:
+        assert cfg.plant_of(ph).muscle == cfg.plant.muscle
+    text = yaml.safe_load(path.read_text())
+    assert text["name"] == path.stem
+
+
+def test_payload_protocol_at_least_doubles_the_links_inertia():
+    cfg = load_config(REPO / "configs" / "protocols" / "payload.yaml")
+    loaded = {cfg.plant_of(ph).arm.inertia_kg_m2 for ph in cfg.phases} - {cfg.plant.arm.inertia_kg_m2}
+    (j,) = loaded
+    assert j >= 2 * cfg.plant.arm.inertia_kg_m2
+
