@@ -34,8 +34,9 @@ def _adaptation(cfg, metrics: dict, ax) -> None:
         ax.plot(xs, curve, "o-", ms=3, color=color, label=f"{name} (learning)" if role != "after" else name)
         pd = s["pd_change_rmse_deg"] if role == "change" else s["pd_before_rmse_deg"]
         if pd is not None and len(curve):
+            world = "changed" if role == "change" else "first"
             ax.hlines(pd, xs[0] - 0.5, xs[-1] + 0.5, colors=color, linestyles="--", lw=1,
-                      label=f"PD alone ({'changed' if role == 'change' else 'first'} world)" if role != "after" else None)
+                      label=f"PD alone ({world} world)" if role != "after" else None)
         if role == "change" and len(curve):
             scratch = metrics["phases"].get(proto.scratch, {}).get("rmse_deg", [])
             sx = np.arange(xs[0], xs[0] + len(scratch))
@@ -75,8 +76,7 @@ def _disturbance(metrics: dict, traces: dict, ax) -> None:
         ax.plot(s["time_s"], s["measured_deg"] - s["undisturbed_deg"], color=f"C{i}",
                 label=f"{row['phase']} ({row['controller']}): peak {row['peak_deviation_deg']:.2f} deg")
         end = row["start_s"] + (row["duration_s"] or (s["time_s"][-1] - row["start_s"]))
-        if i == 0:
-            ax.axvspan(row["start_s"], end, color="0.9", label="torque on")
+        ax.axvspan(row["start_s"], end, color=f"C{i}", alpha=0.07, label=f"{row['phase']}: torque on")
     ax.axhspan(-RECOVERY_BAND_DEG, RECOVERY_BAND_DEG, color="C2", alpha=0.15, label="recovery band")
     ax.set_xlabel("time into the trial [s]")
     ax.set_ylabel("deviation from the undisturbed trial [deg]")

@@ -94,7 +94,8 @@ def _disturbance_rows(label: str, runs: list[dict]) -> list[tuple[str, ...]]:
     rows = []
     for i, ph in enumerate(runs[0]["phases"]):
         tag = f"{ph['phase']} ({ph['controller']}, {ph['kind']} {ph['torque_n_m']:g} N m)"
-        rows.append((label, f"{tag}: peak deviation [deg]", _cell([r["phases"][i]["peak_deviation_deg"] for r in runs])))
+        peak = [r["phases"][i]["peak_deviation_deg"] for r in runs]
+        rows.append((label, f"{tag}: peak deviation [deg]", _cell(peak)))
         rec = [r["phases"][i]["recovery_s"] for r in runs]
         rows.append((label, f"{tag}: recovery [s]", _cell(rec)))
     return rows
