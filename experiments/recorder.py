@@ -142,7 +142,8 @@ class Recorder:
     def record_trial(self, phase_index: int, trial: int, result: TrialResult,
                      undisturbed: TrialResult | None = None) -> dict:
         """Keep and write a finished trial; returns its metrics. ``undisturbed``: a disturbed trial's
-        twin without the torque (its measured angle is kept as the series ``undisturbed_deg``)."""
+        twin without the torque (its measured angle and feed-forward command are kept as the series
+        ``undisturbed_deg`` and ``undisturbed_u_ff_kpa``)."""
         cfg = self.cfg
         phase = cfg.phases[phase_index]
         pm = self.metrics["phases"].setdefault(
@@ -159,6 +160,7 @@ class Recorder:
         if undisturbed is not None:
             dist = cfg.disturbance_of(phase)
             s["undisturbed_deg"] = undisturbed.series["measured_deg"]
+            s["undisturbed_u_ff_kpa"] = undisturbed.series["u_ff_kpa"]
             for key, value in disturbance_metrics(s["time_s"], s["measured_deg"], s["undisturbed_deg"],
                                                   dist.start_s).items():
                 pm.setdefault(key, []).append(value)

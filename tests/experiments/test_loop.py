@@ -103,9 +103,9 @@ class RecordingArm:
     def __getattr__(self, name):
         return getattr(self._arm, name)
 
-    def tick(self, u):
+    def tick(self, u, torque_n_m=0.0):
         self.ticks.append(u)
-        self._arm.tick(u)
+        self._arm.tick(u, torque_n_m)
 
 
 class RecordingPD:

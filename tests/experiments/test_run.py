@@ -12,7 +12,7 @@ import torch
 import yaml
 
 from experiments import run as run_cli
-from experiments.configfile import load_config
+from experiments.configfile import ConfigError, load_config
 from experiments.metrics import trial_metrics
 from helpers.runs import _run
 
@@ -20,10 +20,20 @@ REPO = Path(__file__).resolve().parents[2]
 SHIPPED = sorted((REPO / "configs").glob("*.yaml")) + sorted((REPO / "configs" / "protocols").glob("*.yaml"))
 
 
+def short_duration(path: Path) -> float:
+    """0.6 s trials, or 2 s where a reference needs longer (a smooth random one's cutoff must
+    reach the trial's first harmonic)."""
+    try:
+        load_config(path, ["trajectory.duration_s=0.6"])
+    except ConfigError:
+        return 2.0
+    return 0.6
+
+
 def shortened(path: Path) -> list[str]:
-    """Overrides that make a config run a few simulated seconds: 0.6 s trials, <= 2 per phase."""
+    """Overrides that make a config run a few simulated seconds: short trials, <= 2 per phase."""
     cfg = load_config(path)
-    out = ["trajectory.duration_s=0.6"]
+    out = [f"trajectory.duration_s={short_duration(path)}"]
     out += [f"phases.{i}.trials={min(ph.trials, 2)}" for i, ph in enumerate(cfg.phases)]
     return out
 
@@ -41,7 +51,8 @@ def test_shipped_config_runs_end_to_end(path, tmp_path, capsys):
     cfg_text = (run_dir / "config.yaml").read_text()
     assert "# git_commit:" in cfg_text
     resolved = yaml.safe_load(cfg_text)
-    assert resolved["seed"] == 0 and resolved["trajectory"]["duration_s"] == 0.6
+    duration = short_duration(path)
+    assert resolved["seed"] == 0 and resolved["trajectory"]["duration_s"] == duration
 
     metrics = json.loads((run_dir / "metrics.json").read_text())
     assert metrics["status"] == "finished"
@@ -56,7 +67,7 @@ def test_shipped_config_runs_end_to_end(path, tmp_path, capsys):
         recomputed = trial_metrics(trace[f"{ph.name}/{last}/desired_deg"], trace[f"{ph.name}/{last}/measured_deg"])
         for key, value in recomputed.items():
             assert pm[key][last] == pytest.approx(value, rel=1e-12)
-        assert len(trace[f"{ph.name}/{last}/time_s"]) == 600
+        assert len(trace[f"{ph.name}/{last}/time_s"]) == round(duration * 1000)
     s = metrics["summary"]
     if s["pd_rmse_deg"] is not None and s["pd_ff_rmse_deg"] is not None:
         assert s["ratio_pd_ff_to_pd"] == pytest.approx(s["pd_ff_rmse_deg"] / s["pd_rmse_deg"])

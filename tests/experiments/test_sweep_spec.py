@@ -120,8 +120,10 @@ def test_long_run_names_stay_short_and_distinct():
 @pytest.mark.parametrize("path", SHIPPED, ids=lambda p: p.name)
 def test_shipped_sweeps_validate(path):
     sweep = sweep_spec.load_sweep(path)
-    # the main config, or a yardstick's (its own grid): a shipped config either way
-    assert sweep.base_path.parent == BASE.parent and sweep.base_path.name.startswith("ff_pd")
+    # the main config, a yardstick's (its own grid) or a protocol's: a shipped config either way
+    main = sweep.base_path.parent == BASE.parent and sweep.base_path.name.startswith("ff_pd")
+    assert main or sweep.base_path.parent == BASE.parent / "protocols"
+    assert sweep.base_path.exists()
     assert len(sweep.runs) == len(sweep.seeds) * math.prod(len(a.points) for a in sweep.axes)
     assert len({r.name for r in sweep.runs}) == len(sweep.runs)
 
