@@ -1,6 +1,6 @@
 """A protocol's numbers over a sweep: per learner, the mean over seeds and each seed's value.
 
-    python -m experiments.protocol_report SWEEP_DIR [--by feedforward] [--markdown]
+    python -m experiments.protocol_report SWEEP_DIR [--by feedforward] [--markdown] [--wide]
 
 ``SWEEP_DIR`` is a sweep's directory of runs of one protocol config (for example
 ``configs/sweeps/protocol_payload.yaml``: the protocol for every learner and seeds 0-4). For every
@@ -13,6 +13,9 @@ prints, per value of ``--by`` (a dotted key of the resolved config):
 - generalize: per reference, PD + learner / PD and the learner alone / PD;
 - disturbance: per disturbed phase, the peak deviation [deg] and the recovery time [s]
   ("not back": still outside the band at the trial's end).
+
+``--wide``: one row per quantity and one column per learner, each cell the mean over the seeds
+and, in brackets, the lowest and highest seed's value.
 
 Reads only the run directories; runs nothing.
 """
@@ -111,7 +114,36 @@ def report_rows(collected: dict[str, list[dict]]) -> list[tuple[str, str, str]]:
     return out
 
 
-def format_rows(rows: list[tuple[str, str, str]], markdown: bool) -> str:
+def _range_cell(cell: str) -> str:
+    """``mean (v0, v1, ...)`` as ``mean [lo-hi]`` (the per-seed list shortened; ``, k none`` kept)."""
+    mean, _, rest = cell.partition(" (")
+    items = [v for v in rest.rstrip(")").split(", ") if v and not v.endswith("none")]
+    vals = [v for v in items if v != "-"]
+    tail = f", {len(items) - len(vals)} none" if len(vals) < len(items) else ""
+    if len(vals) <= 1:
+        return f"{mean} [{tail[2:]}]" if tail else mean
+    nums = sorted(float(v) for v in vals)
+    digits = len(vals[0].partition(".")[2])
+    return f"{mean} [{nums[0]:.{digits}f}-{nums[-1]:.{digits}f}{tail}]"
+
+
+def wide_rows(rows: list[tuple[str, str, str]]) -> tuple[tuple[str, ...], list[tuple[str, ...]]]:
+    """The long rows pivoted: (header, rows) with one column per learner."""
+    learners = list(dict.fromkeys(r[0] for r in rows))
+    quantities = list(dict.fromkeys(r[1] for r in rows))
+    cells = {(r[0], r[1]): _range_cell(r[2]) for r in rows}
+    table = [(q, *(cells.get((lab, q), "") for lab in learners)) for q in quantities]
+    return ("quantity", *learners), table
+
+
+def format_rows(rows: list[tuple[str, str, str]], markdown: bool, wide: bool = False) -> str:
+    if wide:
+        head, body = wide_rows(rows)
+        if markdown:
+            lines = ["| " + " | ".join(head) + " |", "|" + " --- |" * len(head)]
+            return "\n".join(lines + ["| " + " | ".join(r) + " |" for r in body])
+        widths = [max(len(r[i]) for r in [head, *body]) for i in range(len(head))]
+        return "\n".join("  ".join(c.ljust(w) for c, w in zip(r, widths)) for r in [head, *body])
     head = ("learner", "quantity", "mean (per seed)")
     if markdown:
         lines = ["| " + " | ".join(head) + " |", "| --- | --- | --- |"]
@@ -125,6 +157,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("sweep_dir", type=Path, help="a sweep's directory (holding one run directory per run)")
     parser.add_argument("--by", default="feedforward", help="dotted config key to group by (default feedforward)")
     parser.add_argument("--markdown", action="store_true", help="a markdown table")
+    parser.add_argument("--wide", action="store_true", help="one column per learner: mean [lowest-highest seed]")
     args = parser.parse_args(argv)
     if not args.sweep_dir.is_dir():
         print(f"error: {args.sweep_dir}: not a directory", file=sys.stderr)
@@ -137,7 +170,7 @@ def main(argv: list[str] | None = None) -> int:
     if len(kinds) > 1:
         print(f"error: {args.sweep_dir}: runs of different protocols ({', '.join(sorted(kinds))})", file=sys.stderr)
         return 2
-    print(format_rows(report_rows(collected), args.markdown))
+    print(format_rows(report_rows(collected), args.markdown, args.wide))
     return 0
 
 

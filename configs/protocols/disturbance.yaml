@@ -5,6 +5,8 @@
 # then a held step of -1 N m from t = 2 s. Each disturbed trial runs twice, first without the
 # torque from the same learner state and random streams: its deviation from that twin is the
 # disturbance's effect alone (peak deviation; time to come back within 0.5 deg, docs/protocols.md).
+# A spiking learner's twin drifts apart from any change at all (a spike moved by one tick moves the
+# rest): the 1 mN m pulse, 2000 times smaller, measures that floor for each controller.
 # The model blocks are the main job's (a test keeps them equal). Another learner:
 #   python -m experiments.run configs/protocols/disturbance.yaml --set feedforward=adaptive_filter   (or ilc)
 name: disturbance
@@ -26,3 +28,5 @@ phases:
   - {name: pdff_pulse, controller: pd+ff, disturbance: *pulse}
   - {name: pd_step,    controller: pd,    disturbance: &step {kind: step, torque_n_m: -1.0, start_s: 2.0}}
   - {name: pdff_step,  controller: pd+ff, disturbance: *step}
+  - {name: pd_floor,   controller: pd,    disturbance: &floor {kind: pulse, torque_n_m: 0.001, start_s: 1.2, duration_s: 0.2}}
+  - {name: pdff_floor, controller: pd+ff, disturbance: *floor}

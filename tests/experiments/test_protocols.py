@@ -255,3 +255,26 @@ def test_payload_protocol_at_least_doubles_the_links_inertia():
     (j,) = loaded
     assert j >= 2 * cfg.plant.arm.inertia_kg_m2
 
+
+
+def test_protocol_report_groups_runs_by_learner_and_gives_mean_and_range(tmp_path, capsys):
+    import json
+
+    from experiments import protocol_report
+    from experiments.rundir import RunDir
+
+    for learner, seed, peak in (("snn", 0, 1.0), ("snn", 1, 2.0), ("ilc", 0, 0.5)):
+        d = tmp_path / f"feedforward={learner},seed={seed}"
+        d.mkdir()
+        (d / RunDir.CONFIG).write_text(f"feedforward: {learner}\nseed: {seed}\n")
+        row = {"phase": "p", "controller": "pd+ff", "kind": "pulse", "torque_n_m": 2.0, "start_s": 1.0,
+               "duration_s": 0.2, "reference": "r", "peak_deviation_deg": peak, "recovery_s": None if seed else 0.25,
+               "rmse_deg": 1.0}
+        (d / RunDir.METRICS).write_text(json.dumps({"status": "finished", "seed": seed,
+                                                    "protocol": {"kind": "disturbance", "phases": [row]}}))
+    assert protocol_report.main([str(tmp_path), "--wide"]) == 0
+    out = capsys.readouterr().out
+    peak_line = next(ln for ln in out.splitlines() if "peak deviation" in ln)
+    assert "1.500 [1.000-2.000]" in peak_line and "0.500" in peak_line
+    rec_line = next(ln for ln in out.splitlines() if "recovery" in ln)
+    assert "0.250" in rec_line and "1 none" in rec_line
