@@ -150,6 +150,7 @@ class CerebellarController:
         self.network.reset_state_variables()
         self.parts.rule.reset_state_variables()
         self.decoder.reset()
+        self.mf_encoder.reset()
         self._mf_delay.reset()
         self._io_delay.reset()
         self.command_pa = 0.0

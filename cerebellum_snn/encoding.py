@@ -1,7 +1,8 @@
 """Encoders: joint state -> mossy-fibre spikes, teaching error -> inferior-olive spikes.
 
 Mossy fibres (four equal groups: desired angle, desired velocity, measured angle, measured
-velocity; ``n = sizes.mf / 4`` each). Fibre i of a group has its centre ``c_i`` evenly spaced
+velocity, or with ``acceleration_fibres`` the desired acceleration, the backward difference of the
+desired velocity; ``n = sizes.mf / 4`` each). Fibre i of a group has its centre ``c_i`` evenly spaced
 over the configured range and fires with probability ``r_i dt`` per step::
 
     r_i(x) = r_base + (r_max - r_base) exp(-(x - c_i)^2 / (2 sigma^2)),  sigma = rf_width * spacing
@@ -94,17 +95,18 @@ class MossyFibreEncoder:
         self.n_per_variable = n
         self.dt_ms = float(dt_ms)
         self.rng = rng
-        angle_c = receptive_field_centres(n, encoding.angle_range_rad)
-        velocity_c = receptive_field_centres(n, encoding.velocity_range_rad_s)
+        #: the fourth group codes the desired acceleration instead of the measured velocity
+        self.acceleration = encoding.acceleration_fibres
+        ranges = [encoding.angle_range_rad, encoding.velocity_range_rad_s, encoding.angle_range_rad,
+                  encoding.acceleration_range_rad_s2 if self.acceleration else encoding.velocity_range_rad_s]
         #: centres of all fibres, in group order (desired angle, desired velocity, measured angle,
-        #: measured velocity) [rad or rad/s]
-        self.centres = np.concatenate([angle_c, velocity_c, angle_c, velocity_c])
+        #: measured velocity or desired acceleration) [rad, rad/s or rad/s^2]
+        self.centres = np.concatenate([receptive_field_centres(n, r) for r in ranges])
         spacing = lambda r: (r[1] - r[0]) / max(n - 1, 1)  # noqa: E731
-        sig_a = encoding.rf_width * spacing(encoding.angle_range_rad)
-        sig_v = encoding.rf_width * spacing(encoding.velocity_range_rad_s)
-        self._inv_sigma = 1.0 / np.repeat([sig_a, sig_v, sig_a, sig_v], n)
-        self._low = np.repeat([encoding.angle_range_rad[0], encoding.velocity_range_rad_s[0]] * 2, n)
-        self._high = np.repeat([encoding.angle_range_rad[1], encoding.velocity_range_rad_s[1]] * 2, n)
+        self._inv_sigma = 1.0 / np.repeat([encoding.rf_width * spacing(r) for r in ranges], n)
+        self._low = np.repeat([r[0] for r in ranges], n)
+        self._high = np.repeat([r[1] for r in ranges], n)
+        self._previous_velocity: float | None = None  #: last desired velocity (acceleration_fibres) [rad/s]
         self._p_base = encoding.mf_baseline_rate_hz * self.dt_ms / 1000.0
         self._p_span = (encoding.mf_max_rate_hz - encoding.mf_baseline_rate_hz) * self.dt_ms / 1000.0
         self._x = np.empty(4 * n)
@@ -112,14 +114,23 @@ class MossyFibreEncoder:
         #: accumulated phase of every fibre (``mf_code: regular``; None for ``bernoulli``) [spikes]
         self.phase = rng.random(4 * n) if self.regular else None
 
+    def reset(self) -> None:
+        """Forget the last desired velocity (a trial's first step codes acceleration 0)."""
+        self._previous_velocity = None
+
     def probabilities(self, desired: tuple[float, float], measured: tuple[float, float]) -> np.ndarray:
-        """Spike probability of every MF this step."""
+        """Spike probability of every MF this step (with ``acceleration_fibres``, a call advances the
+        backward difference: call it once per step)."""
         n = self.n_per_variable
         x = self._x
         x[:n] = desired[0]
         x[n : 2 * n] = desired[1]
         x[2 * n : 3 * n] = measured[0]
-        x[3 * n :] = measured[1]
+        if self.acceleration:
+            previous, self._previous_velocity = self._previous_velocity, desired[1]
+            x[3 * n :] = 0.0 if previous is None else (desired[1] - previous) * 1000.0 / self.dt_ms
+        else:
+            x[3 * n :] = measured[1]
         np.clip(x, self._low, self._high, out=x)
         z = (x - self.centres) * self._inv_sigma
         return self._p_base + self._p_span * np.exp(-0.5 * z * z)

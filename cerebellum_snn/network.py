@@ -22,6 +22,12 @@ Connections (``Network.connections`` keys; weights are voltage jumps per spike, 
   measured-state fibres of the same bins with ``measured_weight * mf_gr_mv``. Each granule cell
   is one cell of a grid over the (angle, velocity) plane, as in the EDLUT models' conjunctive
   MF->GR mapping (Abadia et al. 2021), so for a sinusoid the active cells follow its phase.
+  With ``encoding.gr_1d = (m_a, m_v)`` the last ``m_a + m_v`` granule cells are one-dimensional:
+  cell ``n_a n_v + a`` takes the angle fibres of angle bin ``a`` of ``m_a`` (desired, and measured
+  with ``measured_weight``), cell ``n_a n_v + m_a + b`` the velocity fibres of bin ``b`` of
+  ``m_v``, each at ``gr_1d_weight * mf_gr_mv``; with ``encoding.acceleration_fibres`` the fourth
+  MF group codes the desired acceleration, feeds no grid cell and, with a third entry ``m_acc``
+  of ``gr_1d``, the last ``m_acc`` cells, one per acceleration bin.
 - ``("gr", "pk")`` excitatory, dense and plastic, :class:`cerebellum_snn.learning.CerebellarSTDP`
   (the only plastic synapses, as in the paper), seeded initial weights
   ``w_init (1 + jitter U(-1, 1))``, clamped to ``[w_min, w_max]`` (``w_min`` 0 by default).
@@ -96,8 +102,8 @@ def _mf_gr_weights(params: CerebellumParams) -> torch.Tensor:
     n = sizes.mf_per_variable
     n_a, n_v = enc.gr_grid
     w = np.zeros((sizes.mf, sizes.gr), dtype=np.float32)
-    gr_angle_bin = np.arange(sizes.gr) // n_v
-    gr_velocity_bin = np.arange(sizes.gr) % n_v
+    gr_angle_bin = np.arange(n_a * n_v) // n_v
+    gr_velocity_bin = np.arange(n_a * n_v) % n_v
     angle_bin = partition_map(n, n_a)
     velocity_bin = partition_map(n, n_v)
     for group, (bins, gr_bins, scale) in enumerate(
@@ -105,11 +111,26 @@ def _mf_gr_weights(params: CerebellumParams) -> torch.Tensor:
             (angle_bin, gr_angle_bin, 1.0),
             (velocity_bin, gr_velocity_bin, 1.0),
             (angle_bin, gr_angle_bin, enc.measured_weight),
-            (velocity_bin, gr_velocity_bin, enc.measured_weight),
+            (velocity_bin, gr_velocity_bin, 0.0 if enc.acceleration_fibres else enc.measured_weight),
         ]
     ):
         block = bins[:, None] == gr_bins[None, :]
-        w[group * n : (group + 1) * n] = np.where(block, con.mf_gr_mv * scale, 0.0)
+        w[group * n : (group + 1) * n, : n_a * n_v] = np.where(block, con.mf_gr_mv * scale, 0.0)
+    # one-dimensional cells after the grid's: angle bins, then velocity bins (encoding.gr_1d)
+    start = n_a * n_v
+    for variable, n_bins in enumerate(enc.gr_1d):
+        bins = partition_map(n, n_bins)
+        block = bins[:, None] == np.arange(n_bins)[None, :]
+        if variable == 2:  # acceleration: the fourth group alone (acceleration_fibres)
+            pairs = ((3, 1.0),)
+        elif variable == 1 and enc.acceleration_fibres:  # no measured velocity fibres
+            pairs = ((1, 1.0),)
+        else:
+            pairs = ((variable, 1.0), (variable + 2, enc.measured_weight))
+        for group, scale in pairs:
+            w[group * n : (group + 1) * n, start : start + n_bins] = np.where(
+                block, con.mf_gr_mv * enc.gr_1d_weight * scale, 0.0)
+        start += n_bins
     return torch.from_numpy(w)
 
 

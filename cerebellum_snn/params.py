@@ -254,6 +254,12 @@ class EncodingParams:
 
     angle_range_rad: tuple[float, ...] = (-0.5, 0.5)  #: receptive-field centres span this [rad]
     velocity_range_rad_s: tuple[float, ...] = (-1.5, 1.5)  #: receptive-field centres span this [rad/s]
+    #: the fourth MF group codes the desired acceleration instead of the measured velocity: the
+    #: backward difference of the desired velocity, ``(qdot_d[k] - qdot_d[k-1]) / dt`` (0 on a
+    #: trial's first step), with centres over ``acceleration_range_rad_s2``; on the GR it feeds
+    #: only the one-dimensional acceleration cells (``gr_1d[2]``)
+    acceleration_fibres: bool = False
+    acceleration_range_rad_s2: tuple[float, ...] = (-8.0, 8.0)  #: its receptive-field centres span this [rad/s^2]
     rf_width: float = 1.0  #: Gaussian sigma in units of the spacing of MF centres [-]
     mf_max_rate_hz: float = 400.0  #: rate at a receptive field's centre [Hz]
     mf_baseline_rate_hz: float = 0.0  #: rate far from it [Hz]
@@ -262,7 +268,17 @@ class EncodingParams:
     #: per fibre (``phase += r dt``, a spike and ``phase -= 1`` when it reaches 1, initial phases
     #: seeded uniform in [0, 1)), so a fibre at a steady rate fires at even intervals
     mf_code: typing.Literal["bernoulli", "regular"] = "bernoulli"
-    gr_grid: tuple[int, ...] = (10, 10)  #: (angle bins, velocity bins); product must equal sizes.gr
+    #: (angle bins, velocity bins); product + sum(gr_1d) must equal sizes.gr ((0, 0): no grid)
+    gr_grid: tuple[int, ...] = (10, 10)
+    #: (angle bins, velocity bins) of one-dimensional granule cells after the grid's: a cell of
+    #: angle bin ``a`` takes only the angle fibres of that bin (measured ones with
+    #: ``measured_weight``), so the cells code each variable alone and a linear read-out of them
+    #: is additive, ``f(q) + g(qdot)`` (the grid codes only conjunctions); (0, 0): none
+    #: a third entry, acceleration bins, needs ``acceleration_fibres``
+    gr_1d: tuple[int, ...] = (0, 0)
+    #: weight of each fibre onto a one-dimensional granule cell, in units of ``mf_gr_mv``: 2 gives
+    #: a cell of one of 10 bins (2 of 20 fibres) the summed drive of a 10 x 10 grid cell (4 fibres) [-]
+    gr_1d_weight: float = 2.0
     #: weight of measured-state MF onto GR relative to desired-state MF (0: GR code the desired
     #: state only, a pure feed-forward inverse model; the measured MF still drive the DCN) [-]
     measured_weight: float = 0.0
@@ -282,9 +298,25 @@ class EncodingParams:
         if not (
             isinstance(self.gr_grid, tuple)
             and len(self.gr_grid) == 2
-            and all(isinstance(n, int) and not isinstance(n, bool) and n > 0 for n in self.gr_grid)
+            and all(isinstance(n, int) and not isinstance(n, bool) and n >= 0 for n in self.gr_grid)
+            and (min(self.gr_grid) > 0 or (max(self.gr_grid) == 0 and isinstance(self.gr_1d, tuple)
+                                           and any(self.gr_1d)))
         ):
-            problems.append(("gr_grid", f"must be (angle bins, velocity bins), two integers > 0, got {self.gr_grid!r}"))
+            problems.append(("gr_grid", "must be (angle bins, velocity bins), two integers > 0 (or (0, 0) with "
+                                        f"one-dimensional cells, gr_1d), got {self.gr_grid!r}"))
+        if not (
+            isinstance(self.gr_1d, tuple)
+            and len(self.gr_1d) in (2, 3)
+            and all(isinstance(n, int) and not isinstance(n, bool) and n >= 0 for n in self.gr_1d)
+        ):
+            problems.append(("gr_1d", "must be (angle bins, velocity bins[, acceleration bins]), integers >= 0, got "
+                                      f"{self.gr_1d!r}"))
+        elif len(self.gr_1d) == 3 and self.gr_1d[2] and not self.acceleration_fibres:
+            problems.append(("gr_1d", f"acceleration bins ({self.gr_1d[2]}) need acceleration_fibres: true"))
+        if not isinstance(self.acceleration_fibres, bool):
+            problems.append(("acceleration_fibres", f"must be true or false, got {self.acceleration_fibres!r}"))
+        _check_range(problems, "acceleration_range_rad_s2", self.acceleration_range_rad_s2, "rad/s^2")
+        _check_positive(problems, self, ("gr_1d_weight",), "")
         if self.mf_code not in ("bernoulli", "regular"):
             problems.append(("mf_code", f"must be 'bernoulli' or 'regular', got {self.mf_code!r}"))
         if self.io_code not in ("one_sided", "push_pull"):
@@ -411,13 +443,16 @@ class CerebellumParams:
             problems.append(("init_weights", "must be None (seeded initial weights) or a non-empty path string of at "
                                              f"most 4096 characters without NUL, got {shown}"))
         n_a, n_v = self.encoding.gr_grid
-        if n_a * n_v != self.sizes.gr:
-            problems.append(("encoding.gr_grid", f"product must equal sizes.gr ({self.sizes.gr}), got {n_a} x {n_v} = "
-                                                 f"{n_a * n_v}"))
-        if n_a > self.sizes.mf_per_variable or n_v > self.sizes.mf_per_variable:
-            problems.append(("encoding.gr_grid", "bins must be <= mossy fibres per variable "
-                                                 f"({self.sizes.mf_per_variable}) so every bin gets one, got "
-                                                 f"{self.encoding.gr_grid}"))
+        n_1d = sum(self.encoding.gr_1d)
+        if n_a * n_v + n_1d != self.sizes.gr:
+            extra = f" + {n_1d} one-dimensional (encoding.gr_1d)" if n_1d else ""
+            problems.append(("encoding.gr_grid", f"product{' + sum(gr_1d)' if n_1d else ''} must equal sizes.gr "
+                                                 f"({self.sizes.gr}), got {n_a} x {n_v} = {n_a * n_v}{extra}"))
+        for name, bins in (("gr_grid", self.encoding.gr_grid), ("gr_1d", self.encoding.gr_1d)):
+            if max(bins) > self.sizes.mf_per_variable:
+                problems.append((f"encoding.{name}", "bins must be <= mossy fibres per variable "
+                                                     f"({self.sizes.mf_per_variable}) so every bin gets one, got "
+                                                     f"{bins}"))
         balanced = self.balanced_nu0
         tol = self.learning.drift_tolerance
         if balanced > 0 and abs(self.learning.nu0 / balanced - 1.0) > tol:

@@ -1,0 +1,87 @@
+"""Diagnostics of a run for issue 13 (docs/snn_generalisation_notes.md): why the SNN does not generalise.
+
+    PYTHONPATH=. python scripts/snn_probe.py RUN_DIR
+
+Per test phase with a controller using the learner: the inverse-dynamics fit of the total
+command (PD + feed-forward) on the measured state, u = k q + b qdot + I qddot + c [kPa, deg];
+the olive's saturation (share of ticks with |teaching error| >= 1); the feed-forward command's
+range. For the trained weights: the share at each bound. Per reference: the granule cells that
+fire (the encoder and GR layer driven by the desired state alone, learning off).
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from cerebellum_snn.controller import CerebellarController
+from experiments.rundir import RunDir
+
+
+def fit_inverse_dynamics(s: dict) -> tuple[np.ndarray, float]:
+    """Least squares u = k q + b qdot + I qddot + c on the measured state; (coefficients, R^2)."""
+    dt = float(s["time_s"][1] - s["time_s"][0])
+    q, v = s["measured_deg"], s["velocity_deg_s"]
+    a = np.gradient(v, dt)
+    u = s["u_fb_kpa"] + s["u_ff_kpa"]
+    keep = slice(500, None)  # skip the start-up
+    x = np.stack([q, v, a, np.ones_like(q)], axis=1)[keep]
+    coef, *_ = np.linalg.lstsq(x, u[keep], rcond=None)
+    res = u[keep] - x @ coef
+    return coef, 1.0 - res.var() / u[keep].var()
+
+
+def granule_activity(cfg, traj, weights: torch.Tensor | None, seconds: float = 4.0) -> np.ndarray:
+    """Spike count of every GR cell over ``seconds`` of ``traj``'s desired state (measured = desired)."""
+    ctl = CerebellarController(cfg.cerebellum, cfg.dt_ms, cfg.seed)
+    ctl.learning = False
+    counts = np.zeros(cfg.cerebellum.sizes.gr)
+    dt = cfg.dt_ms / 1000.0
+    for k in range(int(seconds / dt)):
+        d = traj.desired(k * dt)
+        ctl.step(d, d, 0.0)
+        counts += ctl.last_spikes["gr"]
+    return counts
+
+
+def main(run_dir: str) -> None:
+    run = RunDir(Path(run_dir))
+    cfg = run.load_config()
+    traces = run.read_traces()
+    print("phase: k [kPa/deg] b [kPa s/deg] I [kPa s^2/deg] c [kPa] R^2 | IO sat | u_ff min/max [kPa] | u_tot amp")
+    for ph in cfg.phases:
+        s = RunDir.trial_series(traces, ph.name, 0 if ph.trials == 1 else ph.trials - 1)
+        if s is None:
+            continue
+        coef, r2 = fit_inverse_dynamics(s)
+        sat = float(np.mean(np.abs(s["teaching"]) >= 1.0))
+        u = s["u_fb_kpa"] + s["u_ff_kpa"]
+        print(f"{ph.name:14s} {coef[0]:7.2f} {coef[1]:7.3f} {coef[2]:8.4f} {coef[3]:7.2f} {r2:5.3f} | {sat:5.3f} | "
+              f"{s['u_ff_kpa'].min():7.1f} {s['u_ff_kpa'].max():7.1f} | {0.5 * (u.max() - u.min()):6.1f}")
+    w = run.read_weights()
+    lp = cfg.cerebellum.learning
+    for key in ("train",) + tuple(k for k in w if k.startswith("loaded")):
+        if key in w and "gr_pk_weights" in w[key]:
+            ww = w[key]["gr_pk_weights"].numpy()
+            print(f"weights after {key}: at w_max {np.mean(ww >= lp.w_max - 1e-4):.3f}, "
+                  f"at w_min {np.mean(ww <= lp.w_min + 1e-4):.3f}, mean {ww.mean():.2f}")
+    seen = {}
+    for ph in cfg.phases:
+        traj = cfg.trajectory_of(ph)
+        key = (traj.amplitude_deg, traj.frequency_hz)
+        if key in seen:
+            continue
+        seen[key] = granule_activity(cfg, traj, None)
+    trained = seen[(cfg.trajectory.amplitude_deg, cfg.trajectory.frequency_hz)]
+    weak = trained < 0.1 * trained.max()
+    for key, c in seen.items():
+        print(f"reference {key[0]:g} deg {key[1]:g} Hz: {np.sum(c > 0)} GR fire; share of its GR spikes on cells "
+              f"that fire < 10 % of the busiest cell's count on the trained reference: {c[weak].sum() / c.sum():.2f}; "
+              f"correlation of the GR count profiles with the trained one {np.corrcoef(c, trained)[0, 1]:.2f}")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1])
