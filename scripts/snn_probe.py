@@ -5,8 +5,10 @@
 Per test phase with a controller using the learner: the inverse-dynamics fit of the total
 command (PD + feed-forward) on the measured state, u = k q + b qdot + I qddot + c [kPa, deg];
 the olive's saturation (share of ticks with |teaching error| >= 1); the feed-forward command's
-range. For the trained weights: the share at each bound. Per reference: the granule cells that
-fire (the encoder and GR layer driven by the desired state alone, learning off).
+range; for PD + SNN phases, the (q, qdot) fit of the command the DCN must give before the
+decoder's low-pass (u + tau du/dt). For the trained weights: the share at each bound. Per
+reference: the granule cells that fire (the encoder and GR layer driven by the desired state
+alone, learning off).
 """
 
 from __future__ import annotations
@@ -34,6 +36,19 @@ def fit_inverse_dynamics(s: dict) -> tuple[np.ndarray, float]:
     return coef, 1.0 - res.var() / u[keep].var()
 
 
+def fit_pre_filter(s: dict, tau_s: float) -> tuple[float, float]:
+    """(k, b) of u + tau du/dt = k q_d + b qdot_d + c: the command the DCN must produce before the
+    decoder's low-pass of time constant ``tau_s`` [kPa/deg, kPa s/deg]."""
+    dt = float(s["time_s"][1] - s["time_s"][0])
+    q = s["desired_deg"]
+    u = s["u_fb_kpa"] + s["u_ff_kpa"]
+    pre = u + tau_s * np.gradient(u, dt)
+    keep = slice(500, -50)
+    x = np.stack([q, np.gradient(q, dt), np.ones_like(q)], axis=1)[keep]
+    coef, *_ = np.linalg.lstsq(x, pre[keep], rcond=None)
+    return float(coef[0]), float(coef[1])
+
+
 def granule_activity(cfg, traj, weights: torch.Tensor | None, seconds: float = 4.0) -> np.ndarray:
     """Spike count of every GR cell over ``seconds`` of ``traj``'s desired state (measured = desired)."""
     ctl = CerebellarController(cfg.cerebellum, cfg.dt_ms, cfg.seed)
@@ -59,8 +74,12 @@ def main(run_dir: str) -> None:
         coef, r2 = fit_inverse_dynamics(s)
         sat = float(np.mean(np.abs(s["teaching"]) >= 1.0))
         u = s["u_fb_kpa"] + s["u_ff_kpa"]
+        pre = ""
+        if ph.controller == "pd+ff":
+            k, b = fit_pre_filter(s, cfg.cerebellum.decoding.filter_tau_ms / 1000.0)
+            pre = f" | before the decoder filter: k {k:.2f} b {b:.3f}"
         print(f"{ph.name:14s} {coef[0]:7.2f} {coef[1]:7.3f} {coef[2]:8.4f} {coef[3]:7.2f} {r2:5.3f} | {sat:5.3f} | "
-              f"{s['u_ff_kpa'].min():7.1f} {s['u_ff_kpa'].max():7.1f} | {0.5 * (u.max() - u.min()):6.1f}")
+              f"{s['u_ff_kpa'].min():7.1f} {s['u_ff_kpa'].max():7.1f} | {0.5 * (u.max() - u.min()):6.1f}{pre}")
     w = run.read_weights()
     lp = cfg.cerebellum.learning
     for key in ("train",) + tuple(k for k in w if k.startswith("loaded")):

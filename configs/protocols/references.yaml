@@ -11,7 +11,7 @@
 name: refs
 seed: 0
 dt_ms: 1.0
-trajectory: {kind: sine, amplitude_deg: 20.0, frequency_hz: 0.5, offset_deg: 0.0, duration_s: 4.0}
+trajectory: {amplitude_deg: 20.0, frequency_hz: 0.5}
 # best stable gains of the grid in docs/results.md (python -m experiments.tune_pd configs/pd.yaml ...)
 pd: {kp: 2.5e+6, kd: 2.0e+4}
 # feedback-error learning (Kawato 1987): the PD command is the feed-forward's error; 10 kPa of
@@ -40,15 +40,15 @@ phases:
   - {name: train,       controller: pd+ff, learning: true,  trials: 40}
   - {name: test_pd_ff,  controller: pd+ff, learning: false, trials: 1}
   - {name: test_ff,     controller: ff,    learning: false, trials: 1}
-  - {name: r025_pd, controller: pd, trajectory: {kind: sine, amplitude_deg: 20.0, frequency_hz: 0.25, offset_deg: 0.0, duration_s: 4.0}}
-  - {name: r025_pd_ff, controller: pd+ff, trajectory: {kind: sine, amplitude_deg: 20.0, frequency_hz: 0.25, offset_deg: 0.0, duration_s: 4.0}}
-  - {name: r025_ff, controller: ff, trajectory: {kind: sine, amplitude_deg: 20.0, frequency_hz: 0.25, offset_deg: 0.0, duration_s: 4.0}}
-  - {name: r07_pd, controller: pd, trajectory: {kind: sine, amplitude_deg: 15.0, frequency_hz: 0.7, offset_deg: 0.0, duration_s: 4.0}}
-  - {name: r07_pd_ff, controller: pd+ff, trajectory: {kind: sine, amplitude_deg: 15.0, frequency_hz: 0.7, offset_deg: 0.0, duration_s: 4.0}}
-  - {name: r07_ff, controller: ff, trajectory: {kind: sine, amplitude_deg: 15.0, frequency_hz: 0.7, offset_deg: 0.0, duration_s: 4.0}}
-  - {name: r10_pd, controller: pd, trajectory: {kind: sine, amplitude_deg: 10.0, frequency_hz: 1.0, offset_deg: 0.0, duration_s: 4.0}}
-  - {name: r10_pd_ff, controller: pd+ff, trajectory: {kind: sine, amplitude_deg: 10.0, frequency_hz: 1.0, offset_deg: 0.0, duration_s: 4.0}}
-  - {name: r10_ff, controller: ff, trajectory: {kind: sine, amplitude_deg: 10.0, frequency_hz: 1.0, offset_deg: 0.0, duration_s: 4.0}}
-  - {name: a30_pd, controller: pd, trajectory: {kind: sine, amplitude_deg: 30.0, frequency_hz: 0.5, offset_deg: 0.0, duration_s: 4.0}}
-  - {name: a30_pd_ff, controller: pd+ff, trajectory: {kind: sine, amplitude_deg: 30.0, frequency_hz: 0.5, offset_deg: 0.0, duration_s: 4.0}}
-  - {name: a30_ff, controller: ff, trajectory: {kind: sine, amplitude_deg: 30.0, frequency_hz: 0.5, offset_deg: 0.0, duration_s: 4.0}}
+  - {name: r025_pd, controller: pd, trajectory: {amplitude_deg: 20.0, frequency_hz: 0.25}}
+  - {name: r025_pd_ff, controller: pd+ff, trajectory: {amplitude_deg: 20.0, frequency_hz: 0.25}}
+  - {name: r025_ff, controller: ff, trajectory: {amplitude_deg: 20.0, frequency_hz: 0.25}}
+  - {name: r07_pd, controller: pd, trajectory: {amplitude_deg: 15.0, frequency_hz: 0.7}}
+  - {name: r07_pd_ff, controller: pd+ff, trajectory: {amplitude_deg: 15.0, frequency_hz: 0.7}}
+  - {name: r07_ff, controller: ff, trajectory: {amplitude_deg: 15.0, frequency_hz: 0.7}}
+  - {name: r10_pd, controller: pd, trajectory: {amplitude_deg: 10.0, frequency_hz: 1.0}}
+  - {name: r10_pd_ff, controller: pd+ff, trajectory: {amplitude_deg: 10.0, frequency_hz: 1.0}}
+  - {name: r10_ff, controller: ff, trajectory: {amplitude_deg: 10.0, frequency_hz: 1.0}}
+  - {name: a30_pd, controller: pd, trajectory: {amplitude_deg: 30.0, frequency_hz: 0.5}}
+  - {name: a30_pd_ff, controller: pd+ff, trajectory: {amplitude_deg: 30.0, frequency_hz: 0.5}}
+  - {name: a30_ff, controller: ff, trajectory: {amplitude_deg: 30.0, frequency_hz: 0.5}}

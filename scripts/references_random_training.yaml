@@ -1,0 +1,60 @@
+# Issue 13 (docs/snn_generalisation_notes.md, rows G; kept out of configs/ since its training reference needs 4 s trials): configs/protocols/references.yaml with the
+# training on band-limited random references (smooth_random, 20 deg peak, 1 Hz cut-off, seeds 0-3,
+# 5 trials each, twice) instead of the sine, so the 20 deg 0.5 Hz sine is untrained too.
+#
+# The main job (tuned): PD alone, then PD + SNN feed-forward learning on the sine, then both
+# tested with learning off, and the SNN feed-forward alone: the paper's Fig. 4 (a) and (b).
+# Every value not written here is the package default (docs/model.md gives each one's source);
+# the values written here are the ones tuned for this task (docs/results.md says how), and
+# configs/ff_pd_paper.yaml is the untuned, literature-default counterpart.
+name: refs_random_training
+seed: 0
+dt_ms: 1.0
+trajectory: {amplitude_deg: 20.0, frequency_hz: 0.5}
+# best stable gains of the grid in docs/results.md (python -m experiments.tune_pd configs/pd.yaml ...)
+pd: {kp: 2.5e+6, kd: 2.0e+4}
+# feedback-error learning (Kawato 1987): the PD command is the feed-forward's error; 10 kPa of
+# PD command drives the olive cells of that sign to their extreme rate
+teaching: {signal: pd_output, pd_output_scale_pa: 1.0e+4}
+cerebellum:
+  # LTD rate doubled from the default; nu0 moved with it to keep the drift balance
+  # nu0 = 0.75 tau nu1 r_IO0 = 0.75 * 216 ms * 1.2e-2 * 5 Hz
+  # and a wider weight range: with w_max = 3 mV the learned weights sat at both bounds
+  learning: {nu1: 1.2e-2, nu0: 9.72e-3, w_max: 10.0}
+  # mossy fibres fire at even intervals instead of one Bernoulli draw per step: the MF sampling
+  # noise, shared by every PK cell through the granule layer, was three quarters of the learned
+  # command's noise (docs/results.md, section 5)
+  encoding: {mf_code: regular}
+  # a longer low-pass on the DCN rates (100 ms instead of 30 ms) and a lower gain with the wider
+  # weight range: more DCN rate modulation per kPa, so relatively less spike-count noise
+  # (with Bernoulli mossy fibres 150 ms was best; with regular ones 100 ms, docs/results.md)
+  decoding: {filter_tau_ms: 100.0, gain_pa_per_hz: 2000.0}
+# the yardsticks' tuned blocks (configs/ff_pd_adaptive_filter.yaml and configs/ff_pd_ilc.yaml
+# ship the same; a test keeps them equal): used when the learner is swapped, as
+# configs/sweeps/learners.yaml does with --set feedforward=...
+adaptive_filter: {basis: rbf, beta_pa_per_s: 5.0e+3, io_delay_ms: 50.0}
+ilc: {error: pd_output, gain_p: 0.2, lead_ms: 20.0, q_cutoff_hz: 20.0}
+phases:
+  - {name: pd_baseline, controller: pd,    learning: false, trials: 1}
+  - {name: train00, controller: pd+ff, learning: true, trials: 5, trajectory: {kind: smooth_random, amplitude_deg: 20.0, frequency_hz: 1.0, duration_s: 4.0, random_seed: 0}}
+  - {name: train01, controller: pd+ff, learning: true, trials: 5, trajectory: {kind: smooth_random, amplitude_deg: 20.0, frequency_hz: 1.0, duration_s: 4.0, random_seed: 1}}
+  - {name: train02, controller: pd+ff, learning: true, trials: 5, trajectory: {kind: smooth_random, amplitude_deg: 20.0, frequency_hz: 1.0, duration_s: 4.0, random_seed: 2}}
+  - {name: train03, controller: pd+ff, learning: true, trials: 5, trajectory: {kind: smooth_random, amplitude_deg: 20.0, frequency_hz: 1.0, duration_s: 4.0, random_seed: 3}}
+  - {name: train10, controller: pd+ff, learning: true, trials: 5, trajectory: {kind: smooth_random, amplitude_deg: 20.0, frequency_hz: 1.0, duration_s: 4.0, random_seed: 0}}
+  - {name: train11, controller: pd+ff, learning: true, trials: 5, trajectory: {kind: smooth_random, amplitude_deg: 20.0, frequency_hz: 1.0, duration_s: 4.0, random_seed: 1}}
+  - {name: train12, controller: pd+ff, learning: true, trials: 5, trajectory: {kind: smooth_random, amplitude_deg: 20.0, frequency_hz: 1.0, duration_s: 4.0, random_seed: 2}}
+  - {name: train13, controller: pd+ff, learning: true, trials: 5, trajectory: {kind: smooth_random, amplitude_deg: 20.0, frequency_hz: 1.0, duration_s: 4.0, random_seed: 3}}
+  - {name: test_pd_ff,  controller: pd+ff, learning: false, trials: 1}
+  - {name: test_ff,     controller: ff,    learning: false, trials: 1}
+  - {name: r025_pd, controller: pd, trajectory: {amplitude_deg: 20.0, frequency_hz: 0.25}}
+  - {name: r025_pd_ff, controller: pd+ff, trajectory: {amplitude_deg: 20.0, frequency_hz: 0.25}}
+  - {name: r025_ff, controller: ff, trajectory: {amplitude_deg: 20.0, frequency_hz: 0.25}}
+  - {name: r07_pd, controller: pd, trajectory: {amplitude_deg: 15.0, frequency_hz: 0.7}}
+  - {name: r07_pd_ff, controller: pd+ff, trajectory: {amplitude_deg: 15.0, frequency_hz: 0.7}}
+  - {name: r07_ff, controller: ff, trajectory: {amplitude_deg: 15.0, frequency_hz: 0.7}}
+  - {name: r10_pd, controller: pd, trajectory: {amplitude_deg: 10.0, frequency_hz: 1.0}}
+  - {name: r10_pd_ff, controller: pd+ff, trajectory: {amplitude_deg: 10.0, frequency_hz: 1.0}}
+  - {name: r10_ff, controller: ff, trajectory: {amplitude_deg: 10.0, frequency_hz: 1.0}}
+  - {name: a30_pd, controller: pd, trajectory: {amplitude_deg: 30.0, frequency_hz: 0.5}}
+  - {name: a30_pd_ff, controller: pd+ff, trajectory: {amplitude_deg: 30.0, frequency_hz: 0.5}}
+  - {name: a30_ff, controller: ff, trajectory: {amplitude_deg: 30.0, frequency_hz: 0.5}}
