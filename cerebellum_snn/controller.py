@@ -27,8 +27,10 @@ import torch
 
 from cerebellum_snn.construction import controller_problems, delay_steps
 from cerebellum_snn.decoding import DcnDecoder
+from cerebellum_snn.draws import DrawAhead
 from cerebellum_snn.encoding import MossyFibreEncoder, OliveEncoder
-from cerebellum_snn.engines import make_engine
+from cerebellum_snn.engines import FusedEngine, make_engine
+from cerebellum_snn.fused_controller import CompiledStep
 from cerebellum_snn.network import LAYER_NAMES, build_network
 from cerebellum_snn.params import CerebellumParams, ParameterError
 from cerebellum_snn.runtime import RuntimeOptions
@@ -37,15 +39,26 @@ __all__ = ["CerebellarController"]
 
 
 class _Delay:
-    """Fixed delay of ``n`` steps for a vector of floats (n = 0: pass-through)."""
+    """Fixed delay of ``n`` steps for a vector of floats (n = 0: pass-through).
+
+    The write position lives in a one-element int64 array, ``pos``, so that the compiled step
+    (:mod:`cerebellum_snn.fused_controller`) advances the same ring buffer in place."""
 
     def __init__(self, n_steps: int, width: int) -> None:
         self.buffer = np.zeros((n_steps, width))
-        self.index = 0
+        self.pos = np.zeros(1, dtype=np.int64)
+
+    @property
+    def index(self) -> int:
+        return int(self.pos[0])
+
+    @index.setter
+    def index(self, value: int) -> None:
+        self.pos[0] = value
 
     def reset(self) -> None:
         self.buffer[:] = 0.0
-        self.index = 0
+        self.pos[0] = 0
 
     def push(self, value: np.ndarray) -> np.ndarray:
         if self.buffer.shape[0] == 0:
@@ -120,8 +133,14 @@ class CerebellarController:
         self.decoder = DcnDecoder(params.sizes, params.decoding, self.dt_ms)
         self._mf_delay = _Delay(delay_steps(params.delays.mf_delay_ms, self.dt_ms), 4)
         self._io_delay = _Delay(delay_steps(params.delays.io_delay_ms, self.dt_ms), 1)
-        self.engine = make_engine(runtime.engine, self.parts)
         self.noise_rng = np.random.default_rng(noise_seq)  #: the PK/DCN membrane-noise stream
+        # every per-step draw has a fixed size: drawn a block of steps ahead (exact, see draws.py)
+        s = params.sizes
+        self._draws = {
+            "mf": None if self.mf_encoder.regular else DrawAhead(self.mf_encoder.rng, s.mf, "random"),
+            "io": DrawAhead(self.io_encoder.rng, s.io, "random"),
+            "noise": DrawAhead(self.noise_rng, s.pk + s.dcn, "standard_normal") if params.noise.enabled else None,
+        }
         # per-step standard deviation [mV]: sigma per 1 ms step scaled by sqrt(dt / 1 ms), so the
         # variance per ms (the diffusion) does not depend on dt
         scale = math.sqrt(self.dt_ms / 1.0)
@@ -142,6 +161,7 @@ class CerebellarController:
         self._state_in = np.zeros(4)
         self._error_in = np.zeros(1)
         self.command_pa = 0.0  #: last command returned by :meth:`step` [Pa]
+        self.use_engine(runtime.engine)
         self.reset()
 
     # ------------------------------------------------------------------ lifecycle
@@ -204,6 +224,13 @@ class CerebellarController:
         ValueError
             If an input is not finite.
         """
+        compiled = self._compiled
+        if compiled is not None and compiled.engine is self.engine:
+            # the three stages in one compiled call (the same numbers: fused_controller.py)
+            self.command_pa = u = compiled.step(float(desired[0]), float(desired[1]), float(measured[0]),
+                                                float(measured[1]), float(teaching_error))
+            self.last_spikes = compiled.last_spikes
+            return u
         mf, io = self.encode(desired, measured, teaching_error)
         self.advance(mf, io, self.draw_noise() if self._noise_on else None)
         return self.decode()
@@ -224,7 +251,9 @@ class CerebellarController:
                              f"teaching_error={teaching_error}")
         x = self._mf_delay.push(s)
         e = self._io_delay.push(self._error_in)
-        return self.mf_encoder.encode((x[0], x[1]), (x[2], x[3])), self.io_encoder.encode(e[0])
+        mf_draws = self._draws["mf"]
+        mf = self.mf_encoder.encode((x[0], x[1]), (x[2], x[3]), None if mf_draws is None else mf_draws.take())
+        return mf, self.io_encoder.encode(e[0], self._draws["io"].take())
 
     def advance(self, mf: np.ndarray, io: np.ndarray,
                 noise: tuple[torch.Tensor, torch.Tensor] | None = None) -> None:
@@ -248,8 +277,16 @@ class CerebellarController:
         return self.command_pa
 
     def use_engine(self, name: str) -> None:
-        """Advance the network with engine ``name`` from the next step on (same results)."""
+        """Advance the network with engine ``name`` from the next step on (same results).
+
+        With ``fused``, :meth:`step` is one compiled call (:mod:`cerebellum_snn.fused_controller`)
+        for as long as that engine object is :attr:`engine`; with the others, or an engine set
+        from outside, it is :meth:`encode`, :meth:`draw_noise`, :meth:`advance`, :meth:`decode`."""
         self.engine = make_engine(name, self.parts)
+        self._compiled = None
+        if isinstance(self.engine, FusedEngine):
+            self._compiled = CompiledStep(self.engine, self.mf_encoder, self.io_encoder, self.decoder,
+                                          self._mf_delay, self._io_delay, self._draws, self._noise_sigma)
 
     def draw_noise(self) -> tuple[torch.Tensor, torch.Tensor]:
         """This step's membrane-noise voltages [mV], float32 ``[1, pk]`` and ``[1, dcn]``.
@@ -258,8 +295,9 @@ class CerebellarController:
         first, written into buffers reused every step: the two tensors are views of them, valid
         until the next draw (the engines only read them during the step).
         """
-        z = self.noise_rng.standard_normal(out=self._noise_z)
-        np.multiply(z, self._noise_sigma, out=z)
+        draws = self._draws["noise"]  # (None: the noise is off, and this draw is a caller's own)
+        z = self.noise_rng.standard_normal(out=self._noise_z) if draws is None else draws.take()
+        z = np.multiply(z, self._noise_sigma, out=self._noise_z)
         self._noise_mv[0] = z
         return self._noise_pk, self._noise_dcn
 
@@ -285,6 +323,9 @@ class CerebellarController:
         """The state of every random stream, by :data:`RANDOM_SOURCES` name: the generators'
         ``bit_generator.state`` dicts, and under ``"mf_phase"`` a copy of the regular MF code's
         phases (None for Bernoulli fibres)."""
+        for draws in self._draws.values():  # the generators where step-by-step drawing leaves them
+            if draws is not None:
+                draws.sync()
         phase = self.mf_encoder.phase
         return {
             "mf": self.mf_encoder.rng.bit_generator.state,
@@ -299,6 +340,9 @@ class CerebellarController:
         unknown = set(sources) - set(self.RANDOM_SOURCES)
         if unknown:
             raise ValueError(f"unknown random source(s) {sorted(unknown)}; choose from {self.RANDOM_SOURCES}")
+        for name in sources:  # drawn ahead from the state being replaced: forget
+            if self._draws.get(name) is not None:
+                self._draws[name].drop()
         if "mf" in sources:
             self.mf_encoder.rng.bit_generator.state = state["mf"]
             if state.get("mf_phase") is not None and self.mf_encoder.phase is not None:

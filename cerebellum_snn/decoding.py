@@ -39,23 +39,53 @@ class DcnDecoder:
         self.gain_pa_per_hz = decoding.gain_pa_per_hz
         self._alpha = 1.0 - math.exp(-dt_ms / decoding.filter_tau_ms)
         self._to_hz = 1000.0 / (self.half * dt_ms)
-        self.rate_agonist_hz = 0.0  #: filtered agonist DCN rate per cell [Hz]
-        self.rate_antagonist_hz = 0.0  #: filtered antagonist DCN rate per cell [Hz]
+        #: the filter state, float64 ``[agonist, antagonist]`` rates per cell [Hz] (a compiled
+        #: step, :mod:`cerebellum_snn.fused_controller`, advances it in place)
+        self.rates_hz = np.zeros(2)
+
+    @property
+    def alpha(self) -> float:
+        """The filter's step weight ``1 - exp(-dt / tau)``."""
+        return self._alpha
+
+    @property
+    def hz_per_spike(self) -> float:
+        """The population rate per cell of one spike in a half this step [Hz]."""
+        return self._to_hz
+
+    @property
+    def rate_agonist_hz(self) -> float:
+        """Filtered agonist DCN rate per cell [Hz]."""
+        return float(self.rates_hz[0])
+
+    @rate_agonist_hz.setter
+    def rate_agonist_hz(self, value: float) -> None:
+        self.rates_hz[0] = value
+
+    @property
+    def rate_antagonist_hz(self) -> float:
+        """Filtered antagonist DCN rate per cell [Hz]."""
+        return float(self.rates_hz[1])
+
+    @rate_antagonist_hz.setter
+    def rate_antagonist_hz(self, value: float) -> None:
+        self.rates_hz[1] = value
 
     def reset(self) -> None:
         """Filter state to zero."""
-        self.rate_agonist_hz = 0.0
-        self.rate_antagonist_hz = 0.0
+        self.rates_hz[:] = 0.0
 
     def decode(self, dcn_spikes: np.ndarray) -> float:
         """Advance the filter by one step and return the command [Pa]."""
         n_ag = int(np.count_nonzero(dcn_spikes[: self.half]))
         n_ant = int(np.count_nonzero(dcn_spikes[self.half :]))
-        self.rate_agonist_hz += self._alpha * (n_ag * self._to_hz - self.rate_agonist_hz)
-        self.rate_antagonist_hz += self._alpha * (n_ant * self._to_hz - self.rate_antagonist_hz)
+        r = self.rates_hz
+        ag, ant = float(r[0]), float(r[1])
+        r[0] = ag + self._alpha * (n_ag * self._to_hz - ag)
+        r[1] = ant + self._alpha * (n_ant * self._to_hz - ant)
         return self.command_pa
 
     @property
     def command_pa(self) -> float:
         """Current command: gain times filtered agonist-minus-antagonist rate [Pa]."""
-        return self.gain_pa_per_hz * (self.rate_agonist_hz - self.rate_antagonist_hz)
+        return self.gain_pa_per_hz * (float(self.rates_hz[0]) - float(self.rates_hz[1]))

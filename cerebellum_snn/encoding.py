@@ -112,6 +112,12 @@ class MossyFibreEncoder:
         #: accumulated phase of every fibre (``mf_code: regular``; None for ``bernoulli``) [spikes]
         self.phase = rng.random(4 * n) if self.regular else None
 
+    def tables(self) -> tuple[np.ndarray, float, float]:
+        """What a compiled encoder needs: float64 ``[4, sizes.mf]`` rows lower clip, upper clip,
+        centre and 1 / sigma of every fibre, and the per-step probabilities ``p_base``,
+        ``p_span`` (``p = p_base + p_span exp(-z^2 / 2)``)."""
+        return np.stack([self._low, self._high, self.centres, self._inv_sigma]), self._p_base, self._p_span
+
     def probabilities(self, desired: tuple[float, float], measured: tuple[float, float]) -> np.ndarray:
         """Spike probability of every MF this step."""
         n = self.n_per_variable
@@ -124,11 +130,16 @@ class MossyFibreEncoder:
         z = (x - self.centres) * self._inv_sigma
         return self._p_base + self._p_span * np.exp(-0.5 * z * z)
 
-    def encode(self, desired: tuple[float, float], measured: tuple[float, float]) -> np.ndarray:
-        """One step of MF spikes (bool array of ``sizes.mf``)."""
+    def encode(self, desired: tuple[float, float], measured: tuple[float, float],
+               uniforms: np.ndarray | None = None) -> np.ndarray:
+        """One step of MF spikes (bool array of ``sizes.mf``).
+
+        ``uniforms``: the Bernoulli code's ``sizes.mf`` uniform draws of this step, if drawn
+        already from :attr:`rng` (:class:`cerebellum_snn.draws.DrawAhead`); by default drawn here.
+        """
         p = self.probabilities(desired, measured)
         if not self.regular:
-            return self.rng.random(p.size) < p
+            return (self.rng.random(p.size) if uniforms is None else uniforms) < p
         phase = self.phase
         phase += p
         spikes = phase >= 1.0
@@ -176,6 +187,17 @@ class OliveEncoder:
             self._p[self.half :] = self._p0 + self._p_span * max(-e, 0.0)
         return self._p
 
-    def encode(self, teaching_error: float) -> np.ndarray:
-        """One step of IO spikes (bool array of ``sizes.io``)."""
-        return self.rng.random(self._p.size) < self.probabilities(teaching_error)
+    @property
+    def push_pull(self) -> bool:
+        """Whether the code is ``push_pull`` (else ``one_sided``)."""
+        return self._push_pull
+
+    def rates_per_step(self) -> tuple[float, float]:
+        """The baseline probability per step and the span up to the maximum's, ``(p0, p_span)``."""
+        return self._p0, self._p_span
+
+    def encode(self, teaching_error: float, uniforms: np.ndarray | None = None) -> np.ndarray:
+        """One step of IO spikes (bool array of ``sizes.io``); ``uniforms``: this step's
+        ``sizes.io`` uniform draws if drawn already from :attr:`rng` (by default drawn here)."""
+        p = self.probabilities(teaching_error)
+        return (self.rng.random(p.size) if uniforms is None else uniforms) < p

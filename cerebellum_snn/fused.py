@@ -67,13 +67,14 @@ from bindsnet.network.nodes import LIFNodes
 from cerebellum_snn.learning import CerebellarSTDP
 from cerebellum_snn.network import CerebellarNetwork
 
-__all__ = ["FusedEngine", "tensor_version"]
+__all__ = ["FusedEngine", "network_kernel", "tensor_version", "DONE_MF_GR"]
 
 
 # ---------------------------------------------------------------------------------- the kernel
 #: ``ints`` slots of the kernel
 (_N_GR, _N_PK, _N_DCN, _LEARN, _CLEAN, _HAS_PK_NOISE, _HAS_DCN_NOISE, _DO_LTP, _DO_LTD, _CHANGED,
  _N_MF, _DONE_MF_GR, _DONE_GR_PK, _DONE_MF_DCN) = range(14)
+DONE_MF_GR = _DONE_MF_GR  #: the flag slot saying MF->GR's product is made (:meth:`FusedEngine.flags`)
 #: ``scal`` slots of the kernel (float32)
 _DT, _D_SLOW, _D_FAST, _NU0, _NEG_NU1, _LO, _HI = range(7)
 
@@ -139,7 +140,7 @@ def _lif(F, S, C, start, x, dt):
 
 
 @numba.njit(cache=True)
-def _kernel(mf_now, io_now, io_prev, pk_noise, dcn_noise, F, S, x_gr, x_pk, x_dcn, C, mf_f, gr_f, scal, ints,
+def network_kernel(mf_now, io_now, io_prev, pk_noise, dcn_noise, F, S, x_gr, x_pk, x_dcn, C, mf_f, gr_f, scal, ints,
             w_io_pk, w_pk_dcn, w, traces, mg_indptr, mg_indices, mg_data, count, w_mf_dcn, io_idx):
     """One network step in place.
 
@@ -422,6 +423,8 @@ class FusedEngine:
         self._clean_version = -1  #: gr_pk.w's version at which every weight was last known in bounds
         # the MF and LIF spike versions the float spikes were made from (-1: remake them)
         self._mirror = (-1, -1)
+        self._args = None  # the kernel's arguments, kept while their arrays are the same
+        self._args_key: tuple = ()
 
     def _build_csr(self, w: torch.Tensor) -> None:
         """MF->GR's non-zero weights row by row (CSR), remade whenever ``w`` is written."""
@@ -456,6 +459,28 @@ class FusedEngine:
         dcn_noise: torch.Tensor | None = None,
     ) -> None:
         """One step (spikes ``[1, n]`` bool tensors; noise ``[1, n]`` float32 mV or None)."""
+        mf_now, io_now = mf_spikes.numpy(), io_spikes.numpy()
+        args = self.begin_step(mf_now, io_now, None if pk_noise is None else pk_noise.numpy(),
+                               None if dcn_noise is None else dcn_noise.numpy())
+        network_kernel(*args)
+        if not self._ints[_DONE_MF_GR]:
+            self.mf_gr_product()
+            network_kernel(*args)
+        # Input.forward (s = x): this step's input spikes become the layers' spikes, in place
+        np.copyto(self._mf_s_np, mf_now)
+        np.copyto(self._io_s_np, io_now)
+        self.end_step()
+
+    # ------------------------------------------------------------------ the step in three parts
+    # (for a compiled caller that runs the kernel itself, :mod:`cerebellum_snn.fused_controller`)
+    def begin_step(self, mf_now: np.ndarray, io_now: np.ndarray, pk_noise: np.ndarray | None,
+                   dcn_noise: np.ndarray | None) -> tuple:
+        """Make ready one step on the given numpy input buffers (``[1, n]``; noise None for none)
+        and return the arguments of :func:`network_kernel`: checks what was written through
+        torch since the last step, sets the step's flags and makes the dense products that
+        need BLAS. The caller runs the kernel, then :meth:`mf_gr_product` and the kernel again
+        if ``flags()[DONE_MF_GR]`` is 0, then copies the input spikes into
+        :meth:`input_layer_spikes` (``Input.forward``) and calls :meth:`end_step`."""
         cn = self.cn
         # the float spikes are still those the last step wrote unless MF's or the LIF spikes
         # were written since through torch (reset_state_variables, load_state_dict)
@@ -466,47 +491,62 @@ class FusedEngine:
         w_mg, w_t, w_ip, w_pd, w_md = self._w
         if tensor_version(w_mg) != self._csr_version:
             self._build_csr(w_mg)
-        rule = self._rule
+            self._args = None
         learn = bool(cn.network.learning)
+        traces_t = None
         if learn:
+            rule = self._rule
             if rule.traces is None or rule.traces.shape[-1] != cn.gr.n:
                 rule.ensure_state()
-            traces = self._np(rule.traces)[:, 0, :]
-        else:
-            traces = self._empty.reshape(2, 0)
+            traces_t = rule.traces
         gr_many = np.count_nonzero(self._gr_np) > 2
         mf_many = np.count_nonzero(self._mf_np) > 2
         # flags: learn, clean, noise given, and which dense products are done already
         ints = self._ints
-        ints[_LEARN:_HAS_DCN_NOISE + 1] = (
-            learn, tensor_version(w_t) == self._clean_version, pk_noise is not None, dcn_noise is not None,
-        )
-        ints[_DONE_MF_GR:_DONE_MF_DCN + 1] = (0, gr_many, mf_many)
-        mf_now, io_now = mf_spikes.numpy(), io_spikes.numpy()
-        args = (
-            mf_now, io_now, self._io_s_np,
-            self._empty if pk_noise is None else pk_noise.numpy(),
-            self._empty if dcn_noise is None else dcn_noise.numpy(),
-            self._F, self._S, *self._x_np, self._C, self._mf_np, self._gr_np, self._scal, ints,
-            self._np(w_ip), self._np(w_pd), self._np(w_t), traces,
-            self._csr[0], self._csr[1], self._csr[2], self._count, self._np(w_md), self._io_idx,
-        )
+        ints[_LEARN] = learn
+        ints[_CLEAN] = tensor_version(w_t) == self._clean_version
+        ints[_HAS_PK_NOISE] = pk_noise is not None
+        ints[_HAS_DCN_NOISE] = dcn_noise is not None
+        ints[_DONE_MF_GR] = 0
+        ints[_DONE_GR_PK] = gr_many
+        ints[_DONE_MF_DCN] = mf_many
+        key = (mf_now, io_now, pk_noise, dcn_noise, traces_t)
+        args = self._args
+        if args is None or any(a is not b for a, b in zip(key, self._args_key)):
+            traces = self._empty.reshape(2, 0) if traces_t is None else self._np(traces_t)[:, 0, :]
+            args = (
+                mf_now, io_now, self._io_s_np,
+                self._empty if pk_noise is None else pk_noise,
+                self._empty if dcn_noise is None else dcn_noise,
+                self._F, self._S, *self._x_np, self._C, self._mf_np, self._gr_np, self._scal, ints,
+                self._np(w_ip), self._np(w_pd), self._np(w_t), traces,
+                self._csr[0], self._csr[1], self._csr[2], self._count, self._np(w_md), self._io_idx,
+            )
+            self._args, self._args_key = args, key
         # a product whose source had more than two spikes: the same BLAS call as
         # Connection.compute now (float32 sums of three or more terms depend on their order);
         # the kernel does the others, or returns early asking for MF->GR's
-        x_gr, x_pk, x_dcn = self._x_t
         if gr_many:
-            torch.mm(self._gr_f, w_t, out=x_pk)
+            torch.mm(self._gr_f, w_t, out=self._x_t[1])
         if mf_many:
-            torch.mm(self._mf_f, w_md, out=x_dcn)
-        _kernel(*args)
-        if not ints[_DONE_MF_GR]:
-            torch.mm(self._mf_f, w_mg, out=x_gr)
-            ints[_DONE_MF_GR] = 1
-            _kernel(*args)
-        if ints[_CHANGED]:
-            self._clean_version = tensor_version(w_t)
-        # Input.forward (s = x): this step's input spikes become the layers' spikes, in place
-        np.copyto(self._mf_s_np, mf_now)
-        np.copyto(self._io_s_np, io_now)
+            torch.mm(self._mf_f, w_md, out=self._x_t[2])
+        return args
+
+    def flags(self) -> np.ndarray:
+        """The kernel's int64 flag and size slots (``DONE_MF_GR``: MF->GR's product is made)."""
+        return self._ints
+
+    def mf_gr_product(self) -> None:
+        """MF->GR by BLAS (the kernel returned early: a GR cell got three or more MF spikes)."""
+        torch.mm(self._mf_f, self._w[0], out=self._x_t[0])
+        self._ints[_DONE_MF_GR] = 1
+
+    def input_layer_spikes(self) -> tuple[np.ndarray, np.ndarray]:
+        """The MF and IO layers' spike buffers ``[1, n]`` (the layers' ``s``, in place)."""
+        return self._mf_s_np, self._io_s_np
+
+    def end_step(self) -> None:
+        """Bookkeeping after the kernel ran (and the input spikes were copied)."""
+        if self._ints[_CHANGED]:
+            self._clean_version = tensor_version(self._w[1])
         self._mirror = (tensor_version(self._mf_s), tensor_version(self._S_t))

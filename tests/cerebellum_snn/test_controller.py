@@ -85,11 +85,13 @@ def test_state_dict_resumes_exactly_and_loads_weights_only(mf_code):
 
 def test_delays_shift_the_encoder_inputs():
     p = CerebellumParams(delays=DelayParams(mf_delay_ms=3.0, io_delay_ms=2.0))
-    ctrl = CerebellarController(p, dt_ms=0.5, seed=0)
+    # the staged step (engine bindsnet) calls the encoders, so that they can be watched; the
+    # compiled one (fused) is tested equal to it in test_fused.py
+    ctrl = CerebellarController(p, dt_ms=0.5, seed=0, runtime=RuntimeOptions(engine="bindsnet"))
     seen = []
-    ctrl.mf_encoder.encode = lambda d, m, f=ctrl.mf_encoder.encode: (seen.append(d[0]), f(d, m))[1]
+    ctrl.mf_encoder.encode = lambda d, m, *u, f=ctrl.mf_encoder.encode: (seen.append(d[0]), f(d, m, *u))[1]
     errors = []
-    ctrl.io_encoder.encode = lambda e, f=ctrl.io_encoder.encode: (errors.append(e), f(e))[1]
+    ctrl.io_encoder.encode = lambda e, *u, f=ctrl.io_encoder.encode: (errors.append(e), f(e, *u))[1]
     for n in range(10):
         ctrl.step((float(n), 0.0), (0.0, 0.0), float(n))
     assert seen == [0.0] * 6 + [0.0, 1.0, 2.0, 3.0]  # 3 ms = 6 steps at 0.5 ms

@@ -1,0 +1,231 @@
+"""The controller's whole step as one compiled call: delays, encoders, noise, network, decoder.
+
+:class:`CompiledStep` is what :meth:`cerebellum_snn.controller.CerebellarController.step` runs
+when its engine is ``fused``: one numba function, :func:`controller_kernel`, does per step what
+the controller's three public stages do (``encode``, ``draw_noise`` + ``advance``, ``decode``),
+in the same order and with the same float64 / float32 operations, in place on the memory those
+stages use: the delay lines' ring buffers, the regular MF code's phases
+(``MossyFibreEncoder.phase``), the decoder's filter state (``DcnDecoder.rates_hz``) and, through
+:class:`cerebellum_snn.fused.FusedEngine`, the BindsNET tensors. So the two ways give the same
+spikes, weights and commands bit for bit, and can be mixed step by step (a test checks both).
+
+The random draws come from the same generators: each stream's per-step draws have a fixed size,
+and :class:`cerebellum_snn.draws.DrawAhead` draws a block of steps at once, of which the kernel
+takes one row a step (the staged path takes its rows from the same blocks). BLAS products that
+exactness needs (:mod:`cerebellum_snn.fused`) are made before the kernel runs, from the previous
+step's spikes, as the engine's own step makes them.
+
+Numbers handled per step, as the stages do::
+
+    x  = MF delay line(desired, measured);  e = IO delay line(teaching error)
+    MF: p_i = p_base + p_span exp((-0.5 z_i) z_i),  z_i = (clip(x_g(i), lo_i, hi_i) - c_i) / sigma_i
+        regular: phase_i += p_i, spike and phase_i -= 1 when phase_i >= 1;  bernoulli: u_i < p_i
+    IO: p = p0 + span max(+-e, 0) (one_sided) or max(p0 +- span e, 0) (push_pull), e in [-1, 1];
+        spike when u_j < p_j
+    noise (float32) = f32(z_k sigma_k);  the network step;  the decoder's filter, u = gain (y_ag - y_ant)
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+
+from cerebellum_snn.fused import DONE_MF_GR, network_kernel
+
+__all__ = ["CompiledStep", "controller_kernel"]
+
+#: ``ci`` slots: MF / IO / noise draw rows, the step's status (0 done, 1 non-finite input,
+#: 2 MF->GR product wanted), whether the inputs are encoded already, MF fibres per variable,
+#: regular MF code, push-pull IO code, noise on, the first DCN cell's index in ``S``, DCN half
+_MF_ROW, _IO_ROW, _NOISE_ROW, _STATUS, _ENCODED, _N_PER, _REGULAR, _PUSH_PULL, _NOISE, _O_DCN, _HALF = range(11)
+#: ``cd`` slots (float64): MF p_base, p_span; IO p0, p_span; decoder alpha, Hz per spike, gain
+_MF_BASE, _MF_SPAN, _IO_P0, _IO_SPAN, _ALPHA, _TO_HZ, _GAIN = range(7)
+STATUS_OK, STATUS_NON_FINITE, STATUS_MF_GR = 0, 1, 2
+
+
+@numba.njit(cache=True)
+def _encode(q_d, v_d, q, v, err, ci, cd, mf_buf, mf_pos, io_buf, io_pos, mf_tab, mf_phase, mf_u, io_u,
+            noise_z, noise_sigma, noise_mv, mf_now, io_now):
+    """Delay lines, MF and IO encoders and the noise draw (``CerebellarController.encode`` and
+    ``draw_noise``)."""
+    # MF delay: the oldest entry out, this step's in (no delay: pass-through)
+    x0, x1, x2, x3 = q_d, v_d, q, v
+    n = mf_buf.shape[0]
+    if n > 0:
+        k = mf_pos[0]
+        x0, x1, x2, x3 = mf_buf[k, 0], mf_buf[k, 1], mf_buf[k, 2], mf_buf[k, 3]
+        mf_buf[k, 0], mf_buf[k, 1], mf_buf[k, 2], mf_buf[k, 3] = q_d, v_d, q, v
+        mf_pos[0] = (k + 1) % n
+    e = err
+    n = io_buf.shape[0]
+    if n > 0:
+        k = io_pos[0]
+        e = io_buf[k, 0]
+        io_buf[k, 0] = err
+        io_pos[0] = (k + 1) % n
+    # MF encoder
+    n_per = ci[_N_PER]
+    p_base, p_span = cd[_MF_BASE], cd[_MF_SPAN]
+    regular = ci[_REGULAR] != 0
+    row = ci[_MF_ROW]
+    for i in range(mf_now.shape[1]):
+        g = i // n_per
+        xi = x0 if g == 0 else (x1 if g == 1 else (x2 if g == 2 else x3))
+        xi = min(max(xi, mf_tab[0, i]), mf_tab[1, i])
+        z = (xi - mf_tab[2, i]) * mf_tab[3, i]
+        p = p_base + p_span * math.exp(-0.5 * z * z)
+        if regular:
+            ph = mf_phase[i] + p
+            spike = ph >= 1.0
+            if spike:
+                ph = ph - 1.0
+            mf_phase[i] = ph
+            mf_now[0, i] = spike
+        else:
+            mf_now[0, i] = mf_u[row, i] < p
+    if not regular:
+        ci[_MF_ROW] = row + 1
+    # IO encoder
+    e = min(max(e, -1.0), 1.0)
+    p0, span = cd[_IO_P0], cd[_IO_SPAN]
+    if ci[_PUSH_PULL]:
+        p_ag = max(p0 + span * e, 0.0)
+        p_ant = max(p0 - span * e, 0.0)
+    else:
+        p_ag = p0 + span * max(e, 0.0)
+        p_ant = p0 + span * max(-e, 0.0)
+    half = io_now.shape[1] // 2
+    row = ci[_IO_ROW]
+    for j in range(io_now.shape[1]):
+        io_now[0, j] = io_u[row, j] < (p_ag if j < half else p_ant)
+    ci[_IO_ROW] = row + 1
+    # membrane noise: float64 draw times sigma, rounded to float32
+    if ci[_NOISE]:
+        row = ci[_NOISE_ROW]
+        for k in range(noise_mv.shape[1]):
+            noise_mv[0, k] = np.float32(noise_z[row, k] * noise_sigma[k])
+        ci[_NOISE_ROW] = row + 1
+
+
+@numba.njit(cache=True)
+def controller_kernel(q_d, v_d, q, v, err, ci, cd, mf_buf, mf_pos, io_buf, io_pos, mf_tab, mf_phase, mf_u, io_u,
+                      noise_z, noise_sigma, noise_mv, mf_layer_s, rates, net):
+    """One controller step; returns the command [Pa] (see ``ci[_STATUS]``: NaN unless done).
+
+    ``net``: the arguments of :func:`cerebellum_snn.fused.network_kernel`, whose first two are
+    this step's MF and IO spike buffers (written here) and third the IO layer's spikes."""
+    if not ci[_ENCODED]:
+        if not math.isfinite(q_d + v_d + q + v + err):
+            ci[_STATUS] = STATUS_NON_FINITE
+            return math.nan
+        mf_now, io_now = net[0], net[1]
+        _encode(q_d, v_d, q, v, err, ci, cd, mf_buf, mf_pos, io_buf, io_pos, mf_tab, mf_phase, mf_u, io_u,
+                noise_z, noise_sigma, noise_mv, mf_now, io_now)
+        ci[_ENCODED] = 1
+    network_kernel(*net)
+    ints = net[14]
+    if not ints[DONE_MF_GR]:
+        ci[_STATUS] = STATUS_MF_GR
+        return math.nan
+    ci[_ENCODED] = 0
+    # Input.forward (s = x) of MF and IO, in place
+    mf_layer_s[0, :] = net[0][0, :]
+    net[2][0, :] = net[1][0, :]
+    # the decoder
+    S = net[6]
+    o, half = ci[_O_DCN], ci[_HALF]
+    n_ag = 0
+    n_ant = 0
+    for j in range(half):
+        if S[o + j]:
+            n_ag += 1
+        if S[o + half + j]:
+            n_ant += 1
+    alpha, to_hz = cd[_ALPHA], cd[_TO_HZ]
+    ag, ant = rates[0], rates[1]
+    rates[0] = ag + alpha * (n_ag * to_hz - ag)
+    rates[1] = ant + alpha * (n_ant * to_hz - ant)
+    ci[_STATUS] = STATUS_OK
+    return cd[_GAIN] * (rates[0] - rates[1])
+
+
+class CompiledStep:
+    """The compiled step of one controller with one :class:`~cerebellum_snn.fused.FusedEngine`.
+
+    Parameters
+    ----------
+    engine : FusedEngine
+        The controller's engine (the step runs only while it is the controller's engine).
+    mf_encoder, io_encoder, decoder, mf_delay, io_delay
+        The controller's parts, whose memory the kernel works on.
+    draws : dict of str to DrawAhead or None
+        The controller's per-step draws: ``"mf"`` (None for regular fibres), ``"io"``, ``"noise"``
+        (None without noise).
+    noise_sigma : numpy.ndarray
+        The per-step noise standard deviations of PK then DCN [mV].
+    """
+
+    def __init__(self, engine, mf_encoder, io_encoder, decoder, mf_delay, io_delay, draws: dict,
+                 noise_sigma: np.ndarray) -> None:
+        self.engine = engine
+        n_mf, n_io = mf_encoder.centres.size, 2 * io_encoder.half
+        self._mf_now = np.zeros((1, n_mf), dtype=bool)
+        self._io_now = np.zeros((1, n_io), dtype=bool)
+        self._noise_mv = np.zeros((1, noise_sigma.size), dtype=np.float32)
+        self._noise_sigma = noise_sigma
+        self._draws = [(draws[k], slot) for k, slot in (("mf", _MF_ROW), ("io", _IO_ROW), ("noise", _NOISE_ROW))
+                       if draws[k] is not None]
+        self._empty_u = np.zeros((1, 0))
+        tab, p_base, p_span = mf_encoder.tables()
+        self._mf_tab = tab
+        io_p0, io_span = io_encoder.rates_per_step()
+        self._cd = np.array([p_base, p_span, io_p0, io_span, decoder.alpha, decoder.hz_per_spike,
+                             decoder.gain_pa_per_hz])
+        gr, pk, dcn = engine.spikes()
+        self._ci = np.zeros(11, dtype=np.int64)
+        ci = self._ci
+        ci[_N_PER] = mf_encoder.n_per_variable
+        ci[_REGULAR] = mf_encoder.regular
+        ci[_PUSH_PULL] = io_encoder.push_pull
+        ci[_NOISE] = draws["noise"] is not None
+        ci[_O_DCN] = gr.size + pk.size
+        ci[_HALF] = dcn.size // 2
+        self._parts = (mf_encoder, decoder, mf_delay, io_delay, draws)
+        self._mf_layer_s = engine.input_layer_spikes()[0]
+        noise = draws["noise"] is not None
+        self._pk_noise = self._noise_mv[:, : pk.size] if noise else None
+        self._dcn_noise = self._noise_mv[:, pk.size :] if noise else None
+        #: this step's spikes by layer, views overwritten by the next step (the controller's
+        #: ``last_spikes`` while this runs)
+        self.last_spikes = {"mf": self._mf_now[0], "io": self._io_now[0], "gr": gr, "pk": pk, "dcn": dcn}
+
+    def step(self, q_d: float, v_d: float, q: float, v: float, err: float) -> float:
+        """One step; the command [Pa]. Raises ValueError if an input is not finite."""
+        ci = self._ci
+        for d, slot in self._draws:
+            if d.row >= d.block.shape[0]:
+                d.refill()
+            ci[slot] = d.row
+        mf_encoder, decoder, mf_delay, io_delay, draws = self._parts
+        net = self.engine.begin_step(self._mf_now, self._io_now, self._pk_noise, self._dcn_noise)
+        mf_d, io_d, noise_d = draws["mf"], draws["io"], draws["noise"]
+        args = (q_d, v_d, q, v, err, ci, self._cd, mf_delay.buffer, mf_delay.pos, io_delay.buffer, io_delay.pos,
+                self._mf_tab, mf_encoder.phase if mf_encoder.regular else self._empty_u[0],
+                self._empty_u if mf_d is None else mf_d.block, io_d.block,
+                self._empty_u if noise_d is None else noise_d.block, self._noise_sigma, self._noise_mv,
+                self._mf_layer_s, decoder.rates_hz, net)
+        u = controller_kernel(*args)
+        status = ci[_STATUS]
+        if status == STATUS_MF_GR:
+            self.engine.mf_gr_product()
+            u = controller_kernel(*args)
+            status = ci[_STATUS]
+        if status == STATUS_NON_FINITE:
+            raise ValueError(f"non-finite cerebellum input: desired={(q_d, v_d)}, measured={(q, v)}, "
+                             f"teaching_error={err}")
+        for d, slot in self._draws:
+            d.row = int(ci[slot])
+        self.engine.end_step()
+        return u
