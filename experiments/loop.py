@@ -18,12 +18,14 @@ buffers), never in the plant.
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
 import numpy as np
 
-from plant import PlantDivergedError
+from plant import PlantDivergedError, Trajectory
+from plant.system import S_ANGLE, S_P1, S_P2, S_SP1, S_SP2, S_VELOCITY, STATE_NAMES
 
 from .config import Config, Phase, Teaching
 
@@ -44,6 +46,11 @@ TRACE_FIELDS = (
 )
 
 
+#: [bytes] what :class:`TrialTrace` holds per tick while a trial runs: the plant's float64 state
+#: vector and three Python floats in lists (24 bytes each and an 8-byte pointer)
+TRACE_BYTES_PER_TICK = 8 * len(STATE_NAMES) + 3 * 32
+
+
 class TrialFailed(RuntimeError):
     """A trial stopped because the plant or a controller produced a non-finite value.
 
@@ -60,33 +67,58 @@ class TrialFailed(RuntimeError):
 
 
 class TrialTrace:
-    """One trial's series being written, one float64 array per :data:`TRACE_FIELDS` name."""
+    """One trial's series being written, cheaply per tick: the plant's state vector after every
+    tick (row 0: before the first) in one float64 array, the commands and teaching signal in
+    lists; :meth:`series` turns them into the :data:`TRACE_FIELDS` series (degrees, kPa) at the
+    end. The unit conversions are the same float64 operations per element as per tick."""
 
-    __slots__ = TRACE_FIELDS
+    __slots__ = ("steps", "dt_s", "reference", "atmosphere_pa", "plant", "u_fb", "u_ff", "teaching")
 
-    def __init__(self, steps: int) -> None:
-        for name in TRACE_FIELDS:
-            setattr(self, name, np.zeros(steps))
-
-    def record(self, k: int, t: float, qd: float, q: float, qdot: float, u_fb: float, u_ff: float,
-               pressures: tuple[float, float], setpoints: tuple[float, float], teaching: float) -> None:
-        """Tick ``k``: SI values in (rad, rad/s, Pa), stored in degrees and kPa."""
-        deg = _DEG
-        self.time_s[k] = t
-        self.desired_deg[k] = qd * deg
-        self.measured_deg[k] = q * deg
-        self.velocity_deg_s[k] = qdot * deg
-        self.u_fb_kpa[k] = u_fb * 1e-3
-        self.u_ff_kpa[k] = u_ff * 1e-3
-        self.p1_kpa[k] = pressures[0] * 1e-3
-        self.p2_kpa[k] = pressures[1] * 1e-3
-        self.p1_set_kpa[k] = setpoints[0] * 1e-3
-        self.p2_set_kpa[k] = setpoints[1] * 1e-3
-        self.teaching[k] = teaching
+    def __init__(self, steps: int, dt_s: float, reference: tuple[list, list], atmosphere_pa: float) -> None:
+        self.steps = steps
+        self.dt_s = dt_s
+        self.reference = reference  #: desired angle [rad] and velocity [rad/s] of every tick
+        self.atmosphere_pa = atmosphere_pa
+        self.plant = np.zeros((steps + 1, len(STATE_NAMES)))  #: state before tick k (row k); last: after
+        self.u_fb: list[float] = []  #: [Pa] per finished tick
+        self.u_ff: list[float] = []  #: [Pa]
+        self.teaching: list[float] = []  #: dimensionless
 
     def series(self, n: int | None = None) -> dict[str, np.ndarray]:
-        """The first ``n`` ticks (all by default) as float32 arrays by field name."""
-        return {name: getattr(self, name)[:n].astype(np.float32) for name in TRACE_FIELDS}
+        """The first ``n`` ticks (all by default) as float32 arrays by field name; ticks not
+        finished (a failing one) are zeros."""
+        n = self.steps if n is None else n
+        done = min(len(self.u_fb), n)
+        before, after = self.plant[:done], self.plant[1 : done + 1]
+        atm = self.atmosphere_pa
+        values = {
+            "time_s": np.arange(done) * self.dt_s,
+            "desired_deg": np.array(self.reference[0][:done]) * _DEG,
+            "measured_deg": before[:, S_ANGLE] * _DEG,
+            "velocity_deg_s": before[:, S_VELOCITY] * _DEG,
+            "u_fb_kpa": np.array(self.u_fb[:done]) * 1e-3,
+            "u_ff_kpa": np.array(self.u_ff[:done]) * 1e-3,
+            "p1_kpa": (before[:, S_P1] - atm) * 1e-3,
+            "p2_kpa": (before[:, S_P2] - atm) * 1e-3,
+            # set points are those the tick used: the state after it holds them
+            "p1_set_kpa": after[:, S_SP1] * 1e-3,
+            "p2_set_kpa": after[:, S_SP2] * 1e-3,
+            "teaching": np.array(self.teaching[:done], dtype=np.float64),
+        }
+        out = {}
+        for name in TRACE_FIELDS:
+            a = np.zeros(n, dtype=np.float32)
+            a[:done] = values[name]
+            out[name] = a
+        return out
+
+
+@functools.lru_cache(maxsize=16)
+def reference(traj: Trajectory, steps: int, dt_s: float) -> tuple[list, list]:
+    """``traj.desired(k * dt_s)`` for every tick ``k`` of a trial, as two lists (angle [rad],
+    velocity [rad/s]): the same calls the loop made per tick, made once per trajectory."""
+    values = [traj.desired(k * dt_s) for k in range(steps)]
+    return [v[0] for v in values], [v[1] for v in values]
 
 
 _DEG = 180.0 / math.pi
@@ -132,50 +164,65 @@ def run_trial(cfg: Config, phase: Phase, arm, pd, learner, trial: int = 0) -> Tr
         learner.learning = phase.learning
         learner.start_trial(steps)
 
-    trace = TrialTrace(steps)
+    ref_q, ref_v = ref = reference(traj, steps, dt_s)
+    trace = TrialTrace(steps, dt_s, ref, cfg.plant_of(phase).chamber.atmospheric_pressure_pa)
     raster_steps = min(steps, round(cfg.recording.raster_window_s / dt_s)) if use_ff else 0
     raster = {}
     if raster_steps:
         raster = {name: np.zeros((raster_steps, len(s)), dtype=bool) for name, s in learner.last_spikes.items()}
 
-    desired = traj.desired
+    # the teaching signal of :func:`teaching_signal`, with its constants taken out of the loop
+    by_error = teach.signal == "error"
+    error_scale = math.radians(teach.error_scale_deg)
+    velocity_gain = teach.velocity_gain_s
+    pd_scale = teach.pd_output_scale_pa
     pd_command = pd.command
     ff_step = learner.step if use_ff else None
-    record = trace.record
     tick = arm.tick
+    isfinite = math.isfinite
+    state = arm.state_view
+    plant_rows = trace.plant
+    plant_rows[0] = state
+    log_fb, log_ff, log_teach = trace.u_fb.append, trace.u_ff.append, trace.teaching.append
     u_ff = 0.0
     e_teach = 0.0
     k = 0
     t = 0.0
     try:
         for k in range(steps):
-            t = k * dt_s
-            qd, qd_dot = desired(t)
-            q = arm.angle_rad
-            qdot = arm.velocity_rad_s
+            qd = ref_q[k]
+            qd_dot = ref_v[k]
+            q = float(state[S_ANGLE])
+            qdot = float(state[S_VELOCITY])
             u_pd = pd_command(qd, q)
-            if not math.isfinite(u_pd):
+            if not isfinite(u_pd):
                 raise _NonFinite(f"the PD command is not finite (u_fb = {u_pd} Pa)")
             if use_ff:
-                e_teach = teaching_signal(teach, qd - q, qd_dot - qdot, u_pd)
+                if by_error:
+                    e_teach = ((qd - q) + velocity_gain * (qd_dot - qdot)) / error_scale
+                else:
+                    e_teach = u_pd / pd_scale
                 try:
                     u_ff = ff_step((qd, qd_dot), (q, qdot), e_teach, u_pd)
                 except ValueError as err:  # non-finite input to the learner
                     raise _NonFinite(str(err)) from None
-                if not math.isfinite(u_ff):
+                if not isfinite(u_ff):
                     raise _NonFinite(f"the feed-forward command is not finite (u_ff = {u_ff} Pa, "
                                      f"teaching = {e_teach}, {learner.state_summary()})")
                 if k < raster_steps:
                     for name, spikes in learner.last_spikes.items():
                         raster[name][k] = spikes
             u_fb = u_pd if use_pd else 0.0
-            pressures = arm.pressures_gauge_pa
             tick(u_fb + u_ff)
-            # set points are those the tick just used: stored with this tick's command
-            record(k, t, qd, q, qdot, u_fb, u_ff, pressures, arm.setpoints_gauge_pa, e_teach)
+            plant_rows[k + 1] = state
+            log_fb(u_fb)
+            log_ff(u_ff)
+            log_teach(e_teach)
     except PlantDivergedError as err:
+        t = k * dt_s
         raise _failed(phase, trial, t, k, trace, raster, f"{err}") from None
     except _NonFinite as err:
+        t = k * dt_s
         raise _failed(phase, trial, t, k, trace, raster, f"{err}; plant state: {_plant_state(arm)}") from None
     if use_ff:
         learner.end_trial()

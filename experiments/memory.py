@@ -5,10 +5,11 @@
 that sets it. The estimate counts the run's own arrays, not the interpreter and libraries (a few
 hundred MB), and takes the worst case where it cannot know (a series that does not compress):
 
-- ``series``: one trial's series while it runs (:class:`experiments.loop.TrialTrace`, float64 per
-  field and tick) and its float32 copy, the float32 series of every kept trial (each phase's last,
-  or every trial with ``recording.trace_all_trials``) and, while ``trace.npz`` is written, its
-  compressed bytes twice (buffer and copy);
+- ``series``: one trial's series while it runs (:class:`experiments.loop.TrialTrace`:
+  :data:`experiments.loop.TRACE_BYTES_PER_TICK` a tick) and its float32 copy, the float32
+  series of every kept trial (each phase's last, or every trial with
+  ``recording.trace_all_trials``) and, while ``trace.npz`` is written, its compressed bytes
+  twice (buffer and copy);
 - ``rasters``: one bool per neuron and tick of the raster window, for the running trial and every
   kept trial of a phase that runs the cerebellum, and again twice while written;
 - ``cerebellum``: the network's dense connection weights (float32) and neuron state, the
@@ -22,7 +23,7 @@ A sweep runs one run per worker: its peak is about ``--workers`` times one run's
 from __future__ import annotations
 
 from .config import Config
-from .loop import TRACE_FIELDS
+from .loop import TRACE_BYTES_PER_TICK, TRACE_FIELDS
 
 MB = 1 << 20  #: [bytes]
 
@@ -34,7 +35,7 @@ def memory_parts(cfg: Config) -> dict[str, tuple[int, str, str]]:
     rec = cfg.recording
     kept = sum(ph.trials for ph in cfg.phases) if rec.trace_all_trials else len(cfg.phases)
     series_one = n_fields * steps * 4  # float32
-    series = n_fields * steps * 8 + 2 * series_one + 3 * kept * series_one  # + the failed trial's partial one
+    series = TRACE_BYTES_PER_TICK * steps + 2 * series_one + 3 * kept * series_one  # + the failed trial's partial one
     series_key = "recording.trace_all_trials" if rec.trace_all_trials else "trajectory.duration_s"
     parts = {"series": (series, series_key,
                         f"{n_fields} series of {steps} ticks (trajectory.duration_s / dt_ms) in {kept} kept trial(s)")}

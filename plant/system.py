@@ -402,3 +402,11 @@ class PamArm:
     def state(self) -> np.ndarray:
         """Copy of the flat state vector (names in :attr:`state_names`)."""
         return self._state.copy()
+
+    @property
+    def state_view(self) -> np.ndarray:
+        """The live state vector, read-only: each :meth:`tick` updates it in place (a loop reads
+        it without a copy); :meth:`reset` makes a new one, so take it again after a reset."""
+        view = self._state.view()
+        view.flags.writeable = False
+        return view
