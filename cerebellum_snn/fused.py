@@ -64,6 +64,7 @@ import torch
 from bindsnet.learning import NoOp
 from bindsnet.network.nodes import LIFNodes
 
+from cerebellum_snn.blas import SGEMM_CONSTS, sgemm_address, sgemm_row
 from cerebellum_snn.learning import CerebellarSTDP
 from cerebellum_snn.network import CerebellarNetwork
 
@@ -141,14 +142,16 @@ def _lif(F, S, C, start, x, dt):
 
 @numba.njit(cache=True)
 def network_kernel(mf_now, io_now, io_prev, pk_noise, dcn_noise, F, S, x_gr, x_pk, x_dcn, C, mf_f, gr_f, scal, ints,
-            w_io_pk, w_pk_dcn, w, traces, mg_indptr, mg_indices, mg_data, count, w_mf_dcn, io_idx):
+                   w_io_pk, w_pk_dcn, w, traces, mg_indptr, mg_indices, mg_data, count, w_mf_dcn, io_idx,
+                   blas, blas_dims, blas_consts, blas_flags, w_mf_gr):
     """One network step in place.
 
     ``F[0]``, ``F[1]``, ``S``: voltages, refractory counters and spikes of GR, PK and DCN,
     concatenated; ``C`` rows rest, decay, thresh, reset, refrac of the same cells; ``x_*``: the
     layers' inputs; ``mf_f``, ``gr_f``: float copies of MF and GR spikes (written for the next
     step's dense products); spikes and noise ``[1, n]``. Sets ``ints[_CHANGED]`` to 1 if the rule changed (and clamped)
-    ``w``, else 0.
+    ``w``, else 0. ``blas``: the address of torch's ``sgemm_`` (:mod:`cerebellum_snn.blas`), by
+    which the kernel makes the products that need BLAS itself, or 0 (the caller makes them).
     """
     zero = np.float32(0.0)
     one = np.float32(1.0)
@@ -157,16 +160,28 @@ def network_kernel(mf_now, io_now, io_prev, pk_noise, dcn_noise, F, S, x_gr, x_p
     ints[_CHANGED] = 0
     # 0. the dense products (Connection.compute: s.float() @ w) not done yet (``_DONE_*``),
     # where every sum has at most two non-zero terms, so that its float32 value is the same in
-    # any order, hence BLAS's; if one is left, return before any state changed: the caller
-    # does it with BLAS and calls again
-    if not ints[_DONE_GR_PK] and _n_spiking(gr_f, 2) <= 2:
-        _rows_sum(gr_f, w, x_pk)
-        ints[_DONE_GR_PK] = 1
-    if not ints[_DONE_MF_DCN] and _n_spiking(mf_f, 2) <= 2:
-        _rows_sum(mf_f, w_mf_dcn, x_dcn)
-        ints[_DONE_MF_DCN] = 1
-    if not ints[_DONE_MF_GR] and _csr_sum(mf_f, mg_indptr, mg_indices, mg_data, x_gr, count):
-        ints[_DONE_MF_GR] = 1
+    # any order, hence BLAS's; otherwise torch's own BLAS call, from here if ``blas``; if one is
+    # left, return before any state changed: the caller does it with BLAS and calls again
+    if not ints[_DONE_GR_PK]:
+        if _n_spiking(gr_f, 2) <= 2:
+            _rows_sum(gr_f, w, x_pk)
+            ints[_DONE_GR_PK] = 1
+        elif blas != 0:
+            sgemm_row(blas, blas_dims, blas_consts, blas_flags, gr_f, w, x_pk)
+            ints[_DONE_GR_PK] = 1
+    if not ints[_DONE_MF_DCN]:
+        if _n_spiking(mf_f, 2) <= 2:
+            _rows_sum(mf_f, w_mf_dcn, x_dcn)
+            ints[_DONE_MF_DCN] = 1
+        elif blas != 0:
+            sgemm_row(blas, blas_dims, blas_consts, blas_flags, mf_f, w_mf_dcn, x_dcn)
+            ints[_DONE_MF_DCN] = 1
+    if not ints[_DONE_MF_GR]:
+        if _csr_sum(mf_f, mg_indptr, mg_indices, mg_data, x_gr, count):
+            ints[_DONE_MF_GR] = 1
+        elif blas != 0:
+            sgemm_row(blas, blas_dims, blas_consts, blas_flags, mf_f, w_mf_gr, x_gr)
+            ints[_DONE_MF_GR] = 1
     if not (ints[_DONE_GR_PK] and ints[_DONE_MF_DCN] and ints[_DONE_MF_GR]):
         return
     # 1. one-to-one inputs of the previous step's spikes (IO->PK, PK->DCN), then the noise
@@ -424,6 +439,10 @@ class FusedEngine:
         # the MF and LIF spike versions the float spikes were made from (-1: remake them)
         self._mirror = (-1, -1)
         self._args = None  # the kernel's arguments, kept while their arrays are the same
+        # the kernel calls torch's sgemm_ itself (blas.py) if the weights are as torch.mm takes them
+        contiguous = all(t.is_contiguous() and t.dtype == torch.float32 for t in self._w)
+        self._blas = sgemm_address() if contiguous else 0
+        self._blas_dims = np.zeros(6, dtype=np.int32)
         self._args_key: tuple = ()
 
     def _build_csr(self, w: torch.Tensor) -> None:
@@ -499,8 +518,12 @@ class FusedEngine:
             if rule.traces is None or rule.traces.shape[-1] != cn.gr.n:
                 rule.ensure_state()
             traces_t = rule.traces
-        gr_many = np.count_nonzero(self._gr_np) > 2
-        mf_many = np.count_nonzero(self._mf_np) > 2
+        blas = self._blas
+        if blas:  # the kernel makes every product itself
+            gr_many = mf_many = False
+        else:
+            gr_many = np.count_nonzero(self._gr_np) > 2
+            mf_many = np.count_nonzero(self._mf_np) > 2
         # flags: learn, clean, noise given, and which dense products are done already
         ints = self._ints
         ints[_LEARN] = learn
@@ -521,6 +544,7 @@ class FusedEngine:
                 self._F, self._S, *self._x_np, self._C, self._mf_np, self._gr_np, self._scal, ints,
                 self._np(w_ip), self._np(w_pd), self._np(w_t), traces,
                 self._csr[0], self._csr[1], self._csr[2], self._count, self._np(w_md), self._io_idx,
+                blas, self._blas_dims, *SGEMM_CONSTS, self._np(w_mg),
             )
             self._args, self._args_key = args, key
         # a product whose source had more than two spikes: the same BLAS call as
