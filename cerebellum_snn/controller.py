@@ -136,10 +136,12 @@ class CerebellarController:
         self.noise_rng = np.random.default_rng(noise_seq)  #: the PK/DCN membrane-noise stream
         # every per-step draw has a fixed size: drawn a block of steps ahead (exact, see draws.py)
         s = params.sizes
+        rows = np.zeros(3, dtype=np.int64)  # the three streams' next rows, side by side
         self._draws = {
-            "mf": None if self.mf_encoder.regular else DrawAhead(self.mf_encoder.rng, s.mf, "random"),
-            "io": DrawAhead(self.io_encoder.rng, s.io, "random"),
-            "noise": DrawAhead(self.noise_rng, s.pk + s.dcn, "standard_normal") if params.noise.enabled else None,
+            "mf": None if self.mf_encoder.regular else DrawAhead(self.mf_encoder.rng, s.mf, "random", 64, rows, 0),
+            "io": DrawAhead(self.io_encoder.rng, s.io, "random", 64, rows, 1),
+            "noise": (DrawAhead(self.noise_rng, s.pk + s.dcn, "standard_normal", 64, rows, 2)
+                      if params.noise.enabled else None),
         }
         # per-step standard deviation [mV]: sigma per 1 ms step scaled by sqrt(dt / 1 ms), so the
         # variance per ms (the diffusion) does not depend on dt

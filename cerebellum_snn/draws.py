@@ -34,14 +34,28 @@ class DrawAhead:
         ``[block, width]`` float64: the drawn rows (row :attr:`row` is the next one handed out).
     """
 
-    def __init__(self, rng: np.random.Generator, width: int, kind: str, block: int = 64) -> None:
+    def __init__(self, rng: np.random.Generator, width: int, kind: str, block: int = 64,
+                 cursors: np.ndarray | None = None, slot: int = 0) -> None:
         if kind not in ("random", "standard_normal"):
             raise ValueError(f"unknown kind {kind!r}")
         self.rng = rng
         self.kind = kind
         self.block = np.empty((block, width))
-        self.row = block  #: the next row to hand out (block: none left)
+        #: int64 array whose element :attr:`slot` is the next row to hand out (the block's length:
+        #: none left); shared by several streams so that a compiled step advances them in place
+        self.cursors = np.zeros(1, dtype=np.int64) if cursors is None else cursors
+        self.slot = slot
+        self.row = block
         self._state_before: dict | None = None  # the generator's state before the block was drawn
+
+    @property
+    def row(self) -> int:
+        """The next row to hand out (the block's length: none left)."""
+        return int(self.cursors[self.slot])
+
+    @row.setter
+    def row(self, value: int) -> None:
+        self.cursors[self.slot] = value
 
     def refill(self) -> None:
         """Draw a new block (call when :attr:`row` reached the end; the old rows are all used)."""
@@ -57,11 +71,12 @@ class DrawAhead:
 
     def take(self) -> np.ndarray:
         """This step's draws (a view of the block, valid until the next :meth:`refill`)."""
-        if self.row >= self.block.shape[0]:
+        row = self.row
+        if row >= self.block.shape[0]:
             self.refill()
-        out = self.block[self.row]
-        self.row += 1
-        return out
+            row = 0
+        self.row = row + 1
+        return self.block[row]
 
     def sync(self) -> None:
         """Set the generator to where drawing step by step would have left it; forget the block."""

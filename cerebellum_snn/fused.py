@@ -68,14 +68,13 @@ from cerebellum_snn.blas import SGEMM_CONSTS, sgemm_address, sgemm_row
 from cerebellum_snn.learning import CerebellarSTDP
 from cerebellum_snn.network import CerebellarNetwork
 
-__all__ = ["FusedEngine", "network_kernel", "tensor_version", "DONE_MF_GR"]
+__all__ = ["FusedEngine", "network_kernel", "tensor_version"]
 
 
 # ---------------------------------------------------------------------------------- the kernel
 #: ``ints`` slots of the kernel
 (_N_GR, _N_PK, _N_DCN, _LEARN, _CLEAN, _HAS_PK_NOISE, _HAS_DCN_NOISE, _DO_LTP, _DO_LTD, _CHANGED,
  _N_MF, _DONE_MF_GR, _DONE_GR_PK, _DONE_MF_DCN) = range(14)
-DONE_MF_GR = _DONE_MF_GR  #: the flag slot saying MF->GR's product is made (:meth:`FusedEngine.flags`)
 #: ``scal`` slots of the kernel (float32)
 _DT, _D_SLOW, _D_FAST, _NU0, _NEG_NU1, _LO, _HI = range(7)
 
@@ -150,8 +149,10 @@ def network_kernel(mf_now, io_now, io_prev, pk_noise, dcn_noise, F, S, x_gr, x_p
     concatenated; ``C`` rows rest, decay, thresh, reset, refrac of the same cells; ``x_*``: the
     layers' inputs; ``mf_f``, ``gr_f``: float copies of MF and GR spikes (written for the next
     step's dense products); spikes and noise ``[1, n]``. Sets ``ints[_CHANGED]`` to 1 if the rule changed (and clamped)
-    ``w``, else 0. ``blas``: the address of torch's ``sgemm_`` (:mod:`cerebellum_snn.blas`), by
-    which the kernel makes the products that need BLAS itself, or 0 (the caller makes them).
+    ``w``, else 0. Returns True when the step is done, False when it returned early for a
+    product the caller must make (nothing changed then). ``blas``: the address of torch's
+    ``sgemm_`` (:mod:`cerebellum_snn.blas`), by which the kernel makes the products that need
+    BLAS itself, or 0 (the caller makes them).
     """
     zero = np.float32(0.0)
     one = np.float32(1.0)
@@ -183,7 +184,10 @@ def network_kernel(mf_now, io_now, io_prev, pk_noise, dcn_noise, F, S, x_gr, x_p
             sgemm_row(blas, blas_dims, blas_consts, blas_flags, mf_f, w_mf_gr, x_gr)
             ints[_DONE_MF_GR] = 1
     if not (ints[_DONE_GR_PK] and ints[_DONE_MF_DCN] and ints[_DONE_MF_GR]):
-        return
+        return False
+    ints[_DONE_GR_PK] = 0  # (all made: none is made for the next step)
+    ints[_DONE_MF_DCN] = 0
+    ints[_DONE_MF_GR] = 0
     # 1. one-to-one inputs of the previous step's spikes (IO->PK, PK->DCN), then the noise
     for j in range(n_pk):
         xj = x_pk[j]
@@ -209,7 +213,7 @@ def network_kernel(mf_now, io_now, io_prev, pk_noise, dcn_noise, F, S, x_gr, x_p
     for i in range(n_gr):
         gr_f[i] = one if S[i] else zero
     if not ints[_LEARN]:
-        return
+        return True
     # 3. CerebellarSTDP.update: decay, LTD (history before this step), traces += GR, LTP, clamp
     d_slow = scal[_D_SLOW]
     d_fast = scal[_D_FAST]
@@ -248,7 +252,7 @@ def network_kernel(mf_now, io_now, io_prev, pk_noise, dcn_noise, F, S, x_gr, x_p
                     for j in range(n_pk):
                         w[i, j] = w[i, j] + nu0
     if not (ltd or ltp):
-        return
+        return True
     # clamp as torch's clamp_ (min(max(w, lo), hi)); only what changed when the rest is clean
     lo = scal[_LO]
     hi = scal[_HI]
@@ -266,6 +270,7 @@ def network_kernel(mf_now, io_now, io_prev, pk_noise, dcn_noise, F, S, x_gr, x_p
             for j in range(n_pk):
                 w[i, j] = min(max(w[i, j], lo), hi)
     ints[_CHANGED] = 1
+    return True
 
 
 # ---------------------------------------------------------------------------------- the plan
@@ -439,6 +444,7 @@ class FusedEngine:
         # the MF and LIF spike versions the float spikes were made from (-1: remake them)
         self._mirror = (-1, -1)
         self._args = None  # the kernel's arguments, kept while their arrays are the same
+        self._w_version = -1  # gr_pk.w's version during the step
         # the kernel calls torch's sgemm_ itself (blas.py) if the weights are as torch.mm takes them
         contiguous = all(t.is_contiguous() and t.dtype == torch.float32 for t in self._w)
         self._blas = sgemm_address() if contiguous else 0
@@ -481,8 +487,7 @@ class FusedEngine:
         mf_now, io_now = mf_spikes.numpy(), io_spikes.numpy()
         args = self.begin_step(mf_now, io_now, None if pk_noise is None else pk_noise.numpy(),
                                None if dcn_noise is None else dcn_noise.numpy())
-        network_kernel(*args)
-        if not self._ints[_DONE_MF_GR]:
+        if not network_kernel(*args):
             self.mf_gr_product()
             network_kernel(*args)
         # Input.forward (s = x): this step's input spikes become the layers' spikes, in place
@@ -498,15 +503,17 @@ class FusedEngine:
         and return the arguments of :func:`network_kernel`: checks what was written through
         torch since the last step, sets the step's flags and makes the dense products that
         need BLAS. The caller runs the kernel, then :meth:`mf_gr_product` and the kernel again
-        if ``flags()[DONE_MF_GR]`` is 0, then copies the input spikes into
+        if it returned False, then copies the input spikes into
         :meth:`input_layer_spikes` (``Input.forward``) and calls :meth:`end_step`."""
         cn = self.cn
         # the float spikes are still those the last step wrote unless MF's or the LIF spikes
-        # were written since through torch (reset_state_variables, load_state_dict)
-        m_v, s_v = self._mirror
-        if tensor_version(self._mf_s) != m_v or tensor_version(self._S_t) != s_v:
+        # were written since through torch (reset_state_variables, load_state_dict); the
+        # kernel's numpy writes bump no version, so the versions read here hold after the step
+        mirror = (tensor_version(self._mf_s), tensor_version(self._S_t))
+        if mirror != self._mirror:
             np.copyto(self._mf_np, self._mf_s_np.reshape(-1))
             np.copyto(self._gr_np, self._S[self._slices[0]])
+            self._mirror = mirror
         w_mg, w_t, w_ip, w_pd, w_md = self._w
         if tensor_version(w_mg) != self._csr_version:
             self._build_csr(w_mg)
@@ -518,25 +525,17 @@ class FusedEngine:
             if rule.traces is None or rule.traces.shape[-1] != cn.gr.n:
                 rule.ensure_state()
             traces_t = rule.traces
-        blas = self._blas
-        if blas:  # the kernel makes every product itself
-            gr_many = mf_many = False
-        else:
-            gr_many = np.count_nonzero(self._gr_np) > 2
-            mf_many = np.count_nonzero(self._mf_np) > 2
-        # flags: learn, clean, noise given, and which dense products are done already
         ints = self._ints
         ints[_LEARN] = learn
-        ints[_CLEAN] = tensor_version(w_t) == self._clean_version
-        ints[_HAS_PK_NOISE] = pk_noise is not None
-        ints[_HAS_DCN_NOISE] = dcn_noise is not None
-        ints[_DONE_MF_GR] = 0
-        ints[_DONE_GR_PK] = gr_many
-        ints[_DONE_MF_DCN] = mf_many
-        key = (mf_now, io_now, pk_noise, dcn_noise, traces_t)
+        self._w_version = tensor_version(w_t)
+        ints[_CLEAN] = self._w_version == self._clean_version
         args = self._args
-        if args is None or any(a is not b for a, b in zip(key, self._args_key)):
+        key = self._args_key
+        if (args is None or mf_now is not key[0] or io_now is not key[1] or pk_noise is not key[2]
+                or dcn_noise is not key[3] or traces_t is not key[4]):
             traces = self._empty.reshape(2, 0) if traces_t is None else self._np(traces_t)[:, 0, :]
+            ints[_HAS_PK_NOISE] = pk_noise is not None
+            ints[_HAS_DCN_NOISE] = dcn_noise is not None
             args = (
                 mf_now, io_now, self._io_s_np,
                 self._empty if pk_noise is None else pk_noise,
@@ -544,21 +543,24 @@ class FusedEngine:
                 self._F, self._S, *self._x_np, self._C, self._mf_np, self._gr_np, self._scal, ints,
                 self._np(w_ip), self._np(w_pd), self._np(w_t), traces,
                 self._csr[0], self._csr[1], self._csr[2], self._count, self._np(w_md), self._io_idx,
-                blas, self._blas_dims, *SGEMM_CONSTS, self._np(w_mg),
+                self._blas, self._blas_dims, *SGEMM_CONSTS, self._np(w_mg),
             )
-            self._args, self._args_key = args, key
+            self._args, self._args_key = args, (mf_now, io_now, pk_noise, dcn_noise, traces_t)
+        if self._blas:  # the kernel makes every product itself (and leaves the DONE flags at 0)
+            return args
         # a product whose source had more than two spikes: the same BLAS call as
         # Connection.compute now (float32 sums of three or more terms depend on their order);
         # the kernel does the others, or returns early asking for MF->GR's
+        gr_many = np.count_nonzero(self._gr_np) > 2
+        mf_many = np.count_nonzero(self._mf_np) > 2
+        ints[_DONE_MF_GR] = 0
+        ints[_DONE_GR_PK] = gr_many
+        ints[_DONE_MF_DCN] = mf_many
         if gr_many:
             torch.mm(self._gr_f, w_t, out=self._x_t[1])
         if mf_many:
             torch.mm(self._mf_f, w_md, out=self._x_t[2])
         return args
-
-    def flags(self) -> np.ndarray:
-        """The kernel's int64 flag and size slots (``DONE_MF_GR``: MF->GR's product is made)."""
-        return self._ints
 
     def mf_gr_product(self) -> None:
         """MF->GR by BLAS (the kernel returned early: a GR cell got three or more MF spikes)."""
@@ -571,6 +573,5 @@ class FusedEngine:
 
     def end_step(self) -> None:
         """Bookkeeping after the kernel ran (and the input spikes were copied)."""
-        if self._ints[_CHANGED]:
-            self._clean_version = tensor_version(self._w[1])
-        self._mirror = (tensor_version(self._mf_s), tensor_version(self._S_t))
+        if self._ints[_CHANGED]:  # the kernel clamped all it changed: w is known in bounds
+            self._clean_version = self._w_version

@@ -32,21 +32,25 @@ import math
 import numba
 import numpy as np
 
-from cerebellum_snn.fused import DONE_MF_GR, network_kernel
+from cerebellum_snn.fused import network_kernel
 
 __all__ = ["CompiledStep", "controller_kernel"]
 
-#: ``ci`` slots: MF / IO / noise draw rows, the step's status (0 done, 1 non-finite input,
-#: 2 MF->GR product wanted), whether the inputs are encoded already, MF fibres per variable,
-#: regular MF code, push-pull IO code, noise on, the first DCN cell's index in ``S``, DCN half
-_MF_ROW, _IO_ROW, _NOISE_ROW, _STATUS, _ENCODED, _N_PER, _REGULAR, _PUSH_PULL, _NOISE, _O_DCN, _HALF = range(11)
+#: ``ci`` slots: the step's status (``STATUS_*``), whether the inputs are encoded already, MF
+#: fibres per variable, regular MF code, push-pull IO code, noise on, the first DCN cell's index
+#: in ``S``, DCN half
+_STATUS, _ENCODED, _N_PER, _REGULAR, _PUSH_PULL, _NOISE, _O_DCN, _HALF = range(8)
+#: ``rows`` slots (the draws' cursors, :class:`cerebellum_snn.draws.DrawAhead`)
+_MF_ROW, _IO_ROW, _NOISE_ROW = range(3)
 #: ``cd`` slots (float64): MF p_base, p_span; IO p0, p_span; decoder alpha, Hz per spike, gain
 _MF_BASE, _MF_SPAN, _IO_P0, _IO_SPAN, _ALPHA, _TO_HZ, _GAIN = range(7)
-STATUS_OK, STATUS_NON_FINITE, STATUS_MF_GR = 0, 1, 2
+#: the step is done; an input was not finite (nothing changed); MF->GR's product is wanted
+#: (encoded, network not stepped); a block of draws is used up (nothing changed)
+STATUS_OK, STATUS_NON_FINITE, STATUS_MF_GR, STATUS_DRAWS = 0, 1, 2, 3
 
 
 @numba.njit(cache=True)
-def _encode(q_d, v_d, q, v, err, ci, cd, mf_buf, mf_pos, io_buf, io_pos, mf_tab, mf_phase, mf_u, io_u,
+def _encode(q_d, v_d, q, v, err, ci, cd, rows, mf_buf, mf_pos, io_buf, io_pos, mf_tab, mf_phase, mf_u, io_u,
             noise_z, noise_sigma, noise_mv, mf_now, io_now):
     """Delay lines, MF and IO encoders and the noise draw (``CerebellarController.encode`` and
     ``draw_noise``)."""
@@ -69,7 +73,7 @@ def _encode(q_d, v_d, q, v, err, ci, cd, mf_buf, mf_pos, io_buf, io_pos, mf_tab,
     n_per = ci[_N_PER]
     p_base, p_span = cd[_MF_BASE], cd[_MF_SPAN]
     regular = ci[_REGULAR] != 0
-    row = ci[_MF_ROW]
+    row = rows[_MF_ROW]
     for i in range(mf_now.shape[1]):
         g = i // n_per
         xi = x0 if g == 0 else (x1 if g == 1 else (x2 if g == 2 else x3))
@@ -86,7 +90,7 @@ def _encode(q_d, v_d, q, v, err, ci, cd, mf_buf, mf_pos, io_buf, io_pos, mf_tab,
         else:
             mf_now[0, i] = mf_u[row, i] < p
     if not regular:
-        ci[_MF_ROW] = row + 1
+        rows[_MF_ROW] = row + 1
     # IO encoder
     e = min(max(e, -1.0), 1.0)
     p0, span = cd[_IO_P0], cd[_IO_SPAN]
@@ -97,21 +101,21 @@ def _encode(q_d, v_d, q, v, err, ci, cd, mf_buf, mf_pos, io_buf, io_pos, mf_tab,
         p_ag = p0 + span * max(e, 0.0)
         p_ant = p0 + span * max(-e, 0.0)
     half = io_now.shape[1] // 2
-    row = ci[_IO_ROW]
+    row = rows[_IO_ROW]
     for j in range(io_now.shape[1]):
         io_now[0, j] = io_u[row, j] < (p_ag if j < half else p_ant)
-    ci[_IO_ROW] = row + 1
+    rows[_IO_ROW] = row + 1
     # membrane noise: float64 draw times sigma, rounded to float32
     if ci[_NOISE]:
-        row = ci[_NOISE_ROW]
+        row = rows[_NOISE_ROW]
         for k in range(noise_mv.shape[1]):
             noise_mv[0, k] = np.float32(noise_z[row, k] * noise_sigma[k])
-        ci[_NOISE_ROW] = row + 1
+        rows[_NOISE_ROW] = row + 1
 
 
 @numba.njit(cache=True)
-def controller_kernel(q_d, v_d, q, v, err, ci, cd, mf_buf, mf_pos, io_buf, io_pos, mf_tab, mf_phase, mf_u, io_u,
-                      noise_z, noise_sigma, noise_mv, mf_layer_s, rates, net):
+def controller_kernel(q_d, v_d, q, v, err, ci, cd, rows, mf_buf, mf_pos, io_buf, io_pos, mf_tab, mf_phase, mf_u,
+                      io_u, noise_z, noise_sigma, noise_mv, mf_layer_s, rates, net):
     """One controller step; returns the command [Pa] (see ``ci[_STATUS]``: NaN unless done).
 
     ``net``: the arguments of :func:`cerebellum_snn.fused.network_kernel`, whose first two are
@@ -120,13 +124,15 @@ def controller_kernel(q_d, v_d, q, v, err, ci, cd, mf_buf, mf_pos, io_buf, io_po
         if not math.isfinite(q_d + v_d + q + v + err):
             ci[_STATUS] = STATUS_NON_FINITE
             return math.nan
+        if (rows[_IO_ROW] >= io_u.shape[0] or (not ci[_REGULAR] and rows[_MF_ROW] >= mf_u.shape[0])
+                or (ci[_NOISE] and rows[_NOISE_ROW] >= noise_z.shape[0])):
+            ci[_STATUS] = STATUS_DRAWS
+            return math.nan
         mf_now, io_now = net[0], net[1]
-        _encode(q_d, v_d, q, v, err, ci, cd, mf_buf, mf_pos, io_buf, io_pos, mf_tab, mf_phase, mf_u, io_u,
+        _encode(q_d, v_d, q, v, err, ci, cd, rows, mf_buf, mf_pos, io_buf, io_pos, mf_tab, mf_phase, mf_u, io_u,
                 noise_z, noise_sigma, noise_mv, mf_now, io_now)
         ci[_ENCODED] = 1
-    network_kernel(*net)
-    ints = net[14]
-    if not ints[DONE_MF_GR]:
+    if not network_kernel(*net):
         ci[_STATUS] = STATUS_MF_GR
         return math.nan
     ci[_ENCODED] = 0
@@ -174,27 +180,27 @@ class CompiledStep:
         self._mf_now = np.zeros((1, n_mf), dtype=bool)
         self._io_now = np.zeros((1, n_io), dtype=bool)
         self._noise_mv = np.zeros((1, noise_sigma.size), dtype=np.float32)
-        self._noise_sigma = noise_sigma
-        self._draws = [(draws[k], slot) for k, slot in (("mf", _MF_ROW), ("io", _IO_ROW), ("noise", _NOISE_ROW))
-                       if draws[k] is not None]
-        self._empty_u = np.zeros((1, 0))
+        self._draws = [d for d in draws.values() if d is not None]
+        empty = np.zeros((1, 0))
         tab, p_base, p_span = mf_encoder.tables()
-        self._mf_tab = tab
         io_p0, io_span = io_encoder.rates_per_step()
-        self._cd = np.array([p_base, p_span, io_p0, io_span, decoder.alpha, decoder.hz_per_spike,
-                             decoder.gain_pa_per_hz])
+        cd = np.array([p_base, p_span, io_p0, io_span, decoder.alpha, decoder.hz_per_spike, decoder.gain_pa_per_hz])
         gr, pk, dcn = engine.spikes()
-        self._ci = np.zeros(11, dtype=np.int64)
-        ci = self._ci
+        self._ci = ci = np.zeros(8, dtype=np.int64)
         ci[_N_PER] = mf_encoder.n_per_variable
         ci[_REGULAR] = mf_encoder.regular
         ci[_PUSH_PULL] = io_encoder.push_pull
         ci[_NOISE] = draws["noise"] is not None
         ci[_O_DCN] = gr.size + pk.size
         ci[_HALF] = dcn.size // 2
-        self._parts = (mf_encoder, decoder, mf_delay, io_delay, draws)
-        self._mf_layer_s = engine.input_layer_spikes()[0]
         noise = draws["noise"] is not None
+        # every array the kernel works on is made or taken once: all are written in place
+        mf_d, io_d, noise_d = draws["mf"], draws["io"], draws["noise"]
+        self._args = (ci, cd, io_d.cursors, mf_delay.buffer, mf_delay.pos, io_delay.buffer, io_delay.pos, tab,
+                      mf_encoder.phase if mf_encoder.regular else empty[0],
+                      empty if mf_d is None else mf_d.block, io_d.block,
+                      empty if noise_d is None else noise_d.block, noise_sigma, self._noise_mv,
+                      engine.input_layer_spikes()[0], decoder.rates_hz)
         self._pk_noise = self._noise_mv[:, : pk.size] if noise else None
         self._dcn_noise = self._noise_mv[:, pk.size :] if noise else None
         #: this step's spikes by layer, views overwritten by the next step (the controller's
@@ -203,29 +209,21 @@ class CompiledStep:
 
     def step(self, q_d: float, v_d: float, q: float, v: float, err: float) -> float:
         """One step; the command [Pa]. Raises ValueError if an input is not finite."""
-        ci = self._ci
-        for d, slot in self._draws:
-            if d.row >= d.block.shape[0]:
-                d.refill()
-            ci[slot] = d.row
-        mf_encoder, decoder, mf_delay, io_delay, draws = self._parts
-        net = self.engine.begin_step(self._mf_now, self._io_now, self._pk_noise, self._dcn_noise)
-        mf_d, io_d, noise_d = draws["mf"], draws["io"], draws["noise"]
-        args = (q_d, v_d, q, v, err, ci, self._cd, mf_delay.buffer, mf_delay.pos, io_delay.buffer, io_delay.pos,
-                self._mf_tab, mf_encoder.phase if mf_encoder.regular else self._empty_u[0],
-                self._empty_u if mf_d is None else mf_d.block, io_d.block,
-                self._empty_u if noise_d is None else noise_d.block, self._noise_sigma, self._noise_mv,
-                self._mf_layer_s, decoder.rates_hz, net)
-        u = controller_kernel(*args)
-        status = ci[_STATUS]
-        if status == STATUS_MF_GR:
-            self.engine.mf_gr_product()
-            u = controller_kernel(*args)
-            status = ci[_STATUS]
-        if status == STATUS_NON_FINITE:
-            raise ValueError(f"non-finite cerebellum input: desired={(q_d, v_d)}, measured={(q, v)}, "
-                             f"teaching_error={err}")
-        for d, slot in self._draws:
-            d.row = int(ci[slot])
-        self.engine.end_step()
+        engine = self.engine
+        net = engine.begin_step(self._mf_now, self._io_now, self._pk_noise, self._dcn_noise)
+        u = controller_kernel(q_d, v_d, q, v, err, *self._args, net)
+        status = self._ci[_STATUS]
+        while status != STATUS_OK:
+            if status == STATUS_NON_FINITE:
+                raise ValueError(f"non-finite cerebellum input: desired={(q_d, v_d)}, measured={(q, v)}, "
+                                 f"teaching_error={err}")
+            if status == STATUS_DRAWS:
+                for d in self._draws:
+                    if d.row >= d.block.shape[0]:
+                        d.refill()
+            else:  # STATUS_MF_GR (no BLAS in the kernel)
+                engine.mf_gr_product()
+            u = controller_kernel(q_d, v_d, q, v, err, *self._args, net)
+            status = self._ci[_STATUS]
+        engine.end_step()
         return u
