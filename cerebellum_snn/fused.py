@@ -91,19 +91,24 @@ def _rows_sum(src, w, out):
 
 @numba.njit(cache=True)
 def _csr_sum(src, indptr, indices, data, out, count):
-    """``out = src @ w`` from the rows of ``w`` in CSR form; False (give up) as soon as a target
-    gets a third non-zero term (its float32 sum would then depend on the order)."""
+    """``out = src @ w`` from the rows of ``w`` in CSR form; False (out is then not used) if a
+    target got a third non-zero term (its float32 sum would then depend on the order). ``count``
+    is zeros before and after."""
     out[:] = 0.0
-    count[:] = 0
+    ok = True
     for i in range(src.shape[0]):
         if src[i] != 0.0:
             for p in range(indptr[i], indptr[i + 1]):
                 j = indices[p]
                 count[j] += 1
                 if count[j] > 2:
-                    return False
+                    ok = False
                 out[j] = out[j] + data[p]
-    return True
+    for i in range(src.shape[0]):  # count back to zeros, touching only what was counted
+        if src[i] != 0.0:
+            for p in range(indptr[i], indptr[i + 1]):
+                count[indices[p]] = 0
+    return ok
 
 
 @numba.njit(cache=True)
@@ -210,62 +215,67 @@ def network_kernel(mf_now, io_now, io_prev, pk_noise, dcn_noise, F, S, x_gr, x_p
     _lif(F, S, C, o_dcn, x_dcn, dt)
     for i in range(mf_f.shape[0]):
         mf_f[i] = one if mf_now[0, i] else zero
+    gr_any = False
     for i in range(n_gr):
-        gr_f[i] = one if S[i] else zero
+        if S[i]:
+            gr_f[i] = one
+            gr_any = True
+        else:
+            gr_f[i] = zero
     if not ints[_LEARN]:
         return True
-    # 3. CerebellarSTDP.update: decay, LTD (history before this step), traces += GR, LTP, clamp
+    # 3. CerebellarSTDP.update: decay, LTD (history before this step), traces += GR, LTP, clamp.
+    # Each weight gets its adds in the rule's order and one clamp after the last of them, so the
+    # passes are fused: a row without LTP is clamped where LTD changed it, a row with LTP after it
+    # (clamping min(max(w, lo), hi) is elementwise, and a weight nothing changed is in bounds
+    # when the matrix is clean)
     d_slow = scal[_D_SLOW]
     d_fast = scal[_D_FAST]
-    for i in range(n_gr):
-        traces[0, i] = traces[0, i] * d_slow
-        traces[1, i] = traces[1, i] * d_fast
+    lo = scal[_LO]
+    hi = scal[_HI]
+    clean = ints[_CLEAN] != 0
+    do_ltp = ints[_DO_LTP] != 0
     n_io = 0
     for j in range(n_pk):
         if io_now[0, j]:
             io_idx[n_io] = j
             n_io += 1
-    io_any = n_io > 0
-    gr_any = False
-    for i in range(n_gr):
-        if S[i]:
-            gr_any = True
-            break
-    ltd = ints[_DO_LTD] != 0 and io_any
-    ltp = ints[_DO_LTP] != 0 and gr_any
+    ltd = ints[_DO_LTD] != 0 and n_io > 0
+    ltp = do_ltp and gr_any
     if ltd:
         neg_nu1 = scal[_NEG_NU1]
         for i in range(n_gr):
-            dw = neg_nu1 * (traces[0, i] - traces[1, i])
+            a = traces[0, i] * d_slow
+            b = traces[1, i] * d_fast
+            traces[0, i] = a
+            traces[1, i] = b
+            dw = neg_nu1 * (a - b)
+            clamp_here = clean and not (do_ltp and S[i])
             for q in range(n_io):
                 j = io_idx[q]
-                w[i, j] = w[i, j] + dw
+                x = w[i, j] + dw
+                if clamp_here:
+                    x = min(max(x, lo), hi)
+                w[i, j] = x
+    else:
+        for i in range(n_gr):
+            traces[0, i] = traces[0, i] * d_slow
+            traces[1, i] = traces[1, i] * d_fast
     if gr_any:
+        nu0 = scal[_NU0]
         for i in range(n_gr):
             if S[i]:
                 traces[0, i] = traces[0, i] + one
                 traces[1, i] = traces[1, i] + one
-        if ltp:
-            nu0 = scal[_NU0]
-            for i in range(n_gr):
-                if S[i]:
+                if ltp:
                     for j in range(n_pk):
-                        w[i, j] = w[i, j] + nu0
+                        x = w[i, j] + nu0
+                        if clean:
+                            x = min(max(x, lo), hi)
+                        w[i, j] = x
     if not (ltd or ltp):
         return True
-    # clamp as torch's clamp_ (min(max(w, lo), hi)); only what changed when the rest is clean
-    lo = scal[_LO]
-    hi = scal[_HI]
-    if ints[_CLEAN]:
-        for i in range(n_gr):
-            if ltp and S[i]:
-                for j in range(n_pk):
-                    w[i, j] = min(max(w[i, j], lo), hi)
-            elif ltd:
-                for q in range(n_io):
-                    j = io_idx[q]
-                    w[i, j] = min(max(w[i, j], lo), hi)
-    else:
+    if not clean:  # clamp as torch's clamp_ (min(max(w, lo), hi)), the whole matrix
         for i in range(n_gr):
             for j in range(n_pk):
                 w[i, j] = min(max(w[i, j], lo), hi)
