@@ -32,9 +32,10 @@ import math
 import numba
 import numpy as np
 
+from cerebellum_snn.addresses import address_table, b_1d, b_2d, f32_1d, f32_2d, f64_1d, f64_2d, i32_1d, i64_1d, u8_1d
 from cerebellum_snn.fused import network_kernel
 
-__all__ = ["CompiledStep", "controller_kernel"]
+__all__ = ["CompiledStep", "controller_kernel", "controller_kernel_by_table"]
 
 #: ``ci`` slots: the step's status (``STATUS_*``), whether the inputs are encoded already, MF
 #: fibres per variable, regular MF code, push-pull IO code, noise on, the first DCN cell's index
@@ -157,6 +158,24 @@ def controller_kernel(q_d, v_d, q, v, err, ci, cd, rows, mf_buf, mf_pos, io_buf,
     return cd[_GAIN] * (rates[0] - rates[1])
 
 
+#: the number of :func:`controller_kernel`'s array arguments before ``net``
+_N_OWN = 16
+
+
+@numba.njit(cache=True)
+def controller_kernel_by_table(q_d, v_d, q, v, err, t):
+    """:func:`controller_kernel` on the arrays of the address table ``t``
+    (:mod:`cerebellum_snn.addresses`): its 16 arrays, then the network kernel's 30 arguments."""
+    net = (b_2d(t, 16), b_2d(t, 17), b_2d(t, 18), f32_2d(t, 19), f32_2d(t, 20), f32_2d(t, 21), b_1d(t, 22),
+           f32_1d(t, 23), f32_1d(t, 24), f32_1d(t, 25), f32_2d(t, 26), f32_1d(t, 27), f32_1d(t, 28), f32_1d(t, 29),
+           i64_1d(t, 30), f32_2d(t, 31), f32_2d(t, 32), f32_2d(t, 33), f32_2d(t, 34), i64_1d(t, 35), i64_1d(t, 36),
+           f32_1d(t, 37), i64_1d(t, 38), f32_2d(t, 39), i64_1d(t, 40), t[41, 0], i32_1d(t, 42), f32_1d(t, 43),
+           u8_1d(t, 44), f32_2d(t, 45))
+    return controller_kernel(q_d, v_d, q, v, err, i64_1d(t, 0), f64_1d(t, 1), i64_1d(t, 2), f64_2d(t, 3), i64_1d(t, 4),
+                             f64_2d(t, 5), i64_1d(t, 6), f64_2d(t, 7), f64_1d(t, 8), f64_2d(t, 9), f64_2d(t, 10),
+                             f64_2d(t, 11), f64_1d(t, 12), f32_2d(t, 13), b_2d(t, 14), f64_1d(t, 15), net)
+
+
 class CompiledStep:
     """The compiled step of one controller with one :class:`~cerebellum_snn.fused.FusedEngine`.
 
@@ -201,6 +220,9 @@ class CompiledStep:
                       empty if mf_d is None else mf_d.block, io_d.block,
                       empty if noise_d is None else noise_d.block, noise_sigma, self._noise_mv,
                       engine.input_layer_spikes()[0], decoder.rates_hz)
+        assert len(self._args) == _N_OWN
+        self._net: tuple | None = None  # the engine's kernel arguments the table was made from
+        self._table = np.zeros((0, 3), dtype=np.int64)
         self._pk_noise = self._noise_mv[:, : pk.size] if noise else None
         self._dcn_noise = self._noise_mv[:, pk.size :] if noise else None
         #: this step's spikes by layer, views overwritten by the next step (the controller's
@@ -211,7 +233,10 @@ class CompiledStep:
         """One step; the command [Pa]. Raises ValueError if an input is not finite."""
         engine = self.engine
         net = engine.begin_step(self._mf_now, self._io_now, self._pk_noise, self._dcn_noise)
-        u = controller_kernel(q_d, v_d, q, v, err, *self._args, net)
+        if net is not self._net:  # (an array was replaced: a new table; the old arrays are let go)
+            self._table = address_table([*self._args, *net])
+            self._net = net
+        u = controller_kernel_by_table(q_d, v_d, q, v, err, self._table)
         status = self._ci[_STATUS]
         while status != STATUS_OK:
             if status == STATUS_NON_FINITE:
@@ -223,7 +248,7 @@ class CompiledStep:
                         d.refill()
             else:  # STATUS_MF_GR (no BLAS in the kernel)
                 engine.mf_gr_product()
-            u = controller_kernel(q_d, v_d, q, v, err, *self._args, net)
+            u = controller_kernel_by_table(q_d, v_d, q, v, err, self._table)
             status = self._ci[_STATUS]
         engine.end_step()
         return u

@@ -130,3 +130,13 @@ def test_draws_ahead_are_the_step_by_step_draws_and_sync_exactly(kind):
         if n in (5, 15, 16, 33):  # mid-block, last of a block, first of the next
             ahead.sync()
             assert ahead.rng.bit_generator.state == step_by_step.bit_generator.state, n
+
+
+def test_address_table_refuses_what_compiled_views_cannot_take():
+    from cerebellum_snn.addresses import address_table
+
+    a = np.zeros((3, 4), dtype=np.float32)
+    t = address_table([a, a[1], 7])
+    assert t.tolist() == [[a.ctypes.data, 3, 4], [a[1].ctypes.data, 4, -1], [7, -1, -1]]
+    with pytest.raises(ValueError, match="C-contiguous"):
+        address_table([a[:, 1]])
