@@ -333,8 +333,14 @@ def _unsupported(cn: CerebellarNetwork) -> list[str]:
 def tensor_version(t: torch.Tensor) -> int:
     """The version counter torch bumps on every in-place write to ``t`` (autograd's own check).
 
-    torch exposes it only as ``Tensor._version``; this is the one place that reads it."""
+    torch exposes it only as ``Tensor._version``; this and :func:`tensor_versions` are the only
+    places that read it."""
     return t._version  # noqa: SLF001 - torch has no public accessor for the in-place version
+
+
+def tensor_versions(a: torch.Tensor, b: torch.Tensor, c: torch.Tensor, d: torch.Tensor) -> tuple[int, int, int, int]:
+    """:func:`tensor_version` of four tensors in one call (the engine's per-step checks)."""
+    return a._version, b._version, c._version, d._version  # noqa: SLF001 - as tensor_version
 
 
 class FusedEngine:
@@ -459,7 +465,7 @@ class FusedEngine:
         contiguous = all(t.is_contiguous() and t.dtype == torch.float32 for t in self._w)
         self._blas = sgemm_address() if contiguous else 0
         self._blas_dims = np.zeros(6, dtype=np.int32)
-        self._args_key: tuple = ()
+        self._args_key: tuple = (None,) * 5
 
     def _build_csr(self, w: torch.Tensor) -> None:
         """MF->GR's non-zero weights row by row (CSR), remade whenever ``w`` is written."""
@@ -516,29 +522,33 @@ class FusedEngine:
         if it returned False, then copies the input spikes into
         :meth:`input_layer_spikes` (``Input.forward``) and calls :meth:`end_step`."""
         cn = self.cn
+        w_mg, w_t, w_ip, w_pd, w_md = self._w
+        ints = self._ints
         # the float spikes are still those the last step wrote unless MF's or the LIF spikes
         # were written since through torch (reset_state_variables, load_state_dict); the
         # kernel's numpy writes bump no version, so the versions read here hold after the step
-        mirror = (tensor_version(self._mf_s), tensor_version(self._S_t))
-        if mirror != self._mirror:
+        v_mf, v_s, v_mg, v_w = tensor_versions(self._mf_s, self._S_t, w_mg, w_t)
+        if v_mf != self._mirror[0] or v_s != self._mirror[1]:
             np.copyto(self._mf_np, self._mf_s_np.reshape(-1))
             np.copyto(self._gr_np, self._S[self._slices[0]])
-            self._mirror = mirror
-        w_mg, w_t, w_ip, w_pd, w_md = self._w
-        if tensor_version(w_mg) != self._csr_version:
+            self._mirror = (v_mf, v_s)
+        if v_mg != self._csr_version:
             self._build_csr(w_mg)
             self._args = None
-        learn = bool(cn.network.learning)
+        if ints[_CHANGED]:  # the last step's kernel clamped all it changed: in bounds at that version
+            self._clean_version = self._w_version
+            ints[_CHANGED] = 0
+        self._w_version = v_w
+        ints[_CLEAN] = v_w == self._clean_version
+        learn = cn.network.learning
+        ints[_LEARN] = learn
         traces_t = None
         if learn:
             rule = self._rule
-            if rule.traces is None or rule.traces.shape[-1] != cn.gr.n:
-                rule.ensure_state()
             traces_t = rule.traces
-        ints = self._ints
-        ints[_LEARN] = learn
-        self._w_version = tensor_version(w_t)
-        ints[_CLEAN] = self._w_version == self._clean_version
+            if traces_t is None or (traces_t is not self._args_key[4] and traces_t.shape[-1] != cn.gr.n):
+                rule.ensure_state()
+                traces_t = rule.traces
         args = self._args
         key = self._args_key
         if (args is None or mf_now is not key[0] or io_now is not key[1] or pk_noise is not key[2]
@@ -582,6 +592,8 @@ class FusedEngine:
         return self._mf_s_np, self._io_s_np
 
     def end_step(self) -> None:
-        """Bookkeeping after the kernel ran (and the input spikes were copied)."""
+        """Bookkeeping after the kernel ran (and the input spikes were copied); the next
+        :meth:`begin_step` does it too, so a caller stepping continuously may leave it out."""
         if self._ints[_CHANGED]:  # the kernel clamped all it changed: w is known in bounds
             self._clean_version = self._w_version
+            self._ints[_CHANGED] = 0

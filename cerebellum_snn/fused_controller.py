@@ -250,5 +250,4 @@ class CompiledStep:
                 engine.mf_gr_product()
             u = controller_kernel_by_table(q_d, v_d, q, v, err, self._table)
             status = self._ci[_STATUS]
-        engine.end_step()
-        return u
+        return u  # (the engine's end_step is left to its next begin_step)
