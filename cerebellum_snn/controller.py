@@ -8,7 +8,10 @@ Per call of :meth:`CerebellarController.step` (DESIGN.md, "The way a millisecond
     `---------------- encode() ----------------'    `-- advance() --'     `-- decode() --'
 
 ``step`` is the composition of the three public stages, so a benchmark or an analysis can time or
-replay each one without reaching into the controller.
+replay each one without reaching into the controller. With the ``fused`` engine ``step`` makes the
+same three stages in one compiled call on the same memory
+(:mod:`cerebellum_snn.fused_controller`; tested equal to the stages), and the stages stay
+public: the two ways can be mixed step by step.
 
 The delays are ring buffers of the encoder inputs (``delays.mf_delay_ms``,
 ``delays.io_delay_ms``, multiples of dt); before a buffer has filled it yields zero state / zero

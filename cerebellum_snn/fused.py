@@ -16,9 +16,10 @@ One step, in ``Network.run``'s order (synchronous mode):
    ``a + b`` is rounded once whatever the order): GR->PK and MF->DCN when at most two of their
    sources spiked, MF->GR (sparse, a CSR copy of ``w`` remade whenever ``w``'s version counter moves)
    when no GR cell gets more than two spiking inputs. Otherwise the product is the very same
-   ``torch.mm`` BLAS call BindsNET makes, on 64-byte-aligned operands as BindsNET's own
-   temporaries are. The two one-to-one connections (IO->PK, PK->DCN, diagonal weights) are one
-   term each and are added in the kernel:
+   BLAS call ``torch.mm`` makes (MKL's ``sgemm_``, called from the kernel by its address,
+   :mod:`cerebellum_snn.blas`, or ``torch.mm`` itself from Python where it is not found), on
+   64-byte-aligned operands as BindsNET's own temporaries are. The two one-to-one connections
+   (IO->PK, PK->DCN, diagonal weights) are one term each and are added in the kernel:
    ``x_pk = (0 + gr_pk) + io_pk + noise_pk``, ``x_dcn = (0 + mf_dcn) + pk_dcn + noise_dcn``.
 2. The layers: MF and IO take the encoded spikes (``Input.forward``: ``s = x``); GR, PK, DCN do
    BindsNET 0.3.4's ``LIFNodes.forward`` in float32 in its order::
