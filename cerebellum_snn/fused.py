@@ -16,9 +16,10 @@ One step, in ``Network.run``'s order (synchronous mode):
    ``a + b`` is rounded once whatever the order): GR->PK and MF->DCN when at most two of their
    sources spiked, MF->GR (sparse, a CSR copy of ``w`` remade whenever ``w``'s version counter moves)
    when no GR cell gets more than two spiking inputs. Otherwise the product is the very same
-   ``torch.mm`` BLAS call BindsNET makes, on 64-byte-aligned operands as BindsNET's own
-   temporaries are. The two one-to-one connections (IO->PK, PK->DCN, diagonal weights) are one
-   term each and are added in the kernel:
+   BLAS call ``torch.mm`` makes (MKL's ``sgemm_``, called from the kernel by its address,
+   :mod:`cerebellum_snn.blas`, or ``torch.mm`` itself from Python where it is not found), on
+   64-byte-aligned operands as BindsNET's own temporaries are. The two one-to-one connections
+   (IO->PK, PK->DCN, diagonal weights) are one term each and are added in the kernel:
    ``x_pk = (0 + gr_pk) + io_pk + noise_pk``, ``x_dcn = (0 + mf_dcn) + pk_dcn + noise_dcn``.
 2. The layers: MF and IO take the encoded spikes (``Input.forward``: ``s = x``); GR, PK, DCN do
    BindsNET 0.3.4's ``LIFNodes.forward`` in float32 in its order::
@@ -64,10 +65,11 @@ import torch
 from bindsnet.learning import NoOp
 from bindsnet.network.nodes import LIFNodes
 
+from cerebellum_snn.blas import SGEMM_CONSTS, sgemm_address, sgemm_row
 from cerebellum_snn.learning import CerebellarSTDP
 from cerebellum_snn.network import CerebellarNetwork
 
-__all__ = ["FusedEngine", "tensor_version"]
+__all__ = ["FusedEngine", "network_kernel", "tensor_version"]
 
 
 # ---------------------------------------------------------------------------------- the kernel
@@ -90,19 +92,24 @@ def _rows_sum(src, w, out):
 
 @numba.njit(cache=True)
 def _csr_sum(src, indptr, indices, data, out, count):
-    """``out = src @ w`` from the rows of ``w`` in CSR form; False (give up) as soon as a target
-    gets a third non-zero term (its float32 sum would then depend on the order)."""
+    """``out = src @ w`` from the rows of ``w`` in CSR form; False (out is then not used) if a
+    target got a third non-zero term (its float32 sum would then depend on the order). ``count``
+    is zeros before and after."""
     out[:] = 0.0
-    count[:] = 0
+    ok = True
     for i in range(src.shape[0]):
         if src[i] != 0.0:
             for p in range(indptr[i], indptr[i + 1]):
                 j = indices[p]
                 count[j] += 1
                 if count[j] > 2:
-                    return False
+                    ok = False
                 out[j] = out[j] + data[p]
-    return True
+    for i in range(src.shape[0]):  # count back to zeros, touching only what was counted
+        if src[i] != 0.0:
+            for p in range(indptr[i], indptr[i + 1]):
+                count[indices[p]] = 0
+    return ok
 
 
 @numba.njit(cache=True)
@@ -139,15 +146,19 @@ def _lif(F, S, C, start, x, dt):
 
 
 @numba.njit(cache=True)
-def _kernel(mf_now, io_now, io_prev, pk_noise, dcn_noise, F, S, x_gr, x_pk, x_dcn, C, mf_f, gr_f, scal, ints,
-            w_io_pk, w_pk_dcn, w, traces, mg_indptr, mg_indices, mg_data, count, w_mf_dcn, io_idx):
+def network_kernel(mf_now, io_now, io_prev, pk_noise, dcn_noise, F, S, x_gr, x_pk, x_dcn, C, mf_f, gr_f, scal, ints,
+                   w_io_pk, w_pk_dcn, w, traces, mg_indptr, mg_indices, mg_data, count, w_mf_dcn, io_idx,
+                   blas, blas_dims, blas_consts, blas_flags, w_mf_gr):
     """One network step in place.
 
     ``F[0]``, ``F[1]``, ``S``: voltages, refractory counters and spikes of GR, PK and DCN,
     concatenated; ``C`` rows rest, decay, thresh, reset, refrac of the same cells; ``x_*``: the
     layers' inputs; ``mf_f``, ``gr_f``: float copies of MF and GR spikes (written for the next
     step's dense products); spikes and noise ``[1, n]``. Sets ``ints[_CHANGED]`` to 1 if the rule changed (and clamped)
-    ``w``, else 0.
+    ``w``, else 0. Returns True when the step is done, False when it returned early for a
+    product the caller must make (nothing changed then). ``blas``: the address of torch's
+    ``sgemm_`` (:mod:`cerebellum_snn.blas`), by which the kernel makes the products that need
+    BLAS itself, or 0 (the caller makes them).
     """
     zero = np.float32(0.0)
     one = np.float32(1.0)
@@ -156,18 +167,33 @@ def _kernel(mf_now, io_now, io_prev, pk_noise, dcn_noise, F, S, x_gr, x_pk, x_dc
     ints[_CHANGED] = 0
     # 0. the dense products (Connection.compute: s.float() @ w) not done yet (``_DONE_*``),
     # where every sum has at most two non-zero terms, so that its float32 value is the same in
-    # any order, hence BLAS's; if one is left, return before any state changed: the caller
-    # does it with BLAS and calls again
-    if not ints[_DONE_GR_PK] and _n_spiking(gr_f, 2) <= 2:
-        _rows_sum(gr_f, w, x_pk)
-        ints[_DONE_GR_PK] = 1
-    if not ints[_DONE_MF_DCN] and _n_spiking(mf_f, 2) <= 2:
-        _rows_sum(mf_f, w_mf_dcn, x_dcn)
-        ints[_DONE_MF_DCN] = 1
-    if not ints[_DONE_MF_GR] and _csr_sum(mf_f, mg_indptr, mg_indices, mg_data, x_gr, count):
-        ints[_DONE_MF_GR] = 1
+    # any order, hence BLAS's; otherwise torch's own BLAS call, from here if ``blas``; if one is
+    # left, return before any state changed: the caller does it with BLAS and calls again
+    if not ints[_DONE_GR_PK]:
+        if _n_spiking(gr_f, 2) <= 2:
+            _rows_sum(gr_f, w, x_pk)
+            ints[_DONE_GR_PK] = 1
+        elif blas != 0:
+            sgemm_row(blas, blas_dims, blas_consts, blas_flags, gr_f, w, x_pk)
+            ints[_DONE_GR_PK] = 1
+    if not ints[_DONE_MF_DCN]:
+        if _n_spiking(mf_f, 2) <= 2:
+            _rows_sum(mf_f, w_mf_dcn, x_dcn)
+            ints[_DONE_MF_DCN] = 1
+        elif blas != 0:
+            sgemm_row(blas, blas_dims, blas_consts, blas_flags, mf_f, w_mf_dcn, x_dcn)
+            ints[_DONE_MF_DCN] = 1
+    if not ints[_DONE_MF_GR]:
+        if _csr_sum(mf_f, mg_indptr, mg_indices, mg_data, x_gr, count):
+            ints[_DONE_MF_GR] = 1
+        elif blas != 0:
+            sgemm_row(blas, blas_dims, blas_consts, blas_flags, mf_f, w_mf_gr, x_gr)
+            ints[_DONE_MF_GR] = 1
     if not (ints[_DONE_GR_PK] and ints[_DONE_MF_DCN] and ints[_DONE_MF_GR]):
-        return
+        return False
+    ints[_DONE_GR_PK] = 0  # (all made: none is made for the next step)
+    ints[_DONE_MF_DCN] = 0
+    ints[_DONE_MF_GR] = 0
     # 1. one-to-one inputs of the previous step's spikes (IO->PK, PK->DCN), then the noise
     for j in range(n_pk):
         xj = x_pk[j]
@@ -190,66 +216,72 @@ def _kernel(mf_now, io_now, io_prev, pk_noise, dcn_noise, F, S, x_gr, x_pk, x_dc
     _lif(F, S, C, o_dcn, x_dcn, dt)
     for i in range(mf_f.shape[0]):
         mf_f[i] = one if mf_now[0, i] else zero
+    gr_any = False
     for i in range(n_gr):
-        gr_f[i] = one if S[i] else zero
+        if S[i]:
+            gr_f[i] = one
+            gr_any = True
+        else:
+            gr_f[i] = zero
     if not ints[_LEARN]:
-        return
-    # 3. CerebellarSTDP.update: decay, LTD (history before this step), traces += GR, LTP, clamp
+        return True
+    # 3. CerebellarSTDP.update: decay, LTD (history before this step), traces += GR, LTP, clamp.
+    # Each weight gets its adds in the rule's order and one clamp after the last of them, so the
+    # passes are fused: a row without LTP is clamped where LTD changed it, a row with LTP after it
+    # (clamping min(max(w, lo), hi) is elementwise, and a weight nothing changed is in bounds
+    # when the matrix is clean)
     d_slow = scal[_D_SLOW]
     d_fast = scal[_D_FAST]
-    for i in range(n_gr):
-        traces[0, i] = traces[0, i] * d_slow
-        traces[1, i] = traces[1, i] * d_fast
+    lo = scal[_LO]
+    hi = scal[_HI]
+    clean = ints[_CLEAN] != 0
+    do_ltp = ints[_DO_LTP] != 0
     n_io = 0
     for j in range(n_pk):
         if io_now[0, j]:
             io_idx[n_io] = j
             n_io += 1
-    io_any = n_io > 0
-    gr_any = False
-    for i in range(n_gr):
-        if S[i]:
-            gr_any = True
-            break
-    ltd = ints[_DO_LTD] != 0 and io_any
-    ltp = ints[_DO_LTP] != 0 and gr_any
+    ltd = ints[_DO_LTD] != 0 and n_io > 0
+    ltp = do_ltp and gr_any
     if ltd:
         neg_nu1 = scal[_NEG_NU1]
         for i in range(n_gr):
-            dw = neg_nu1 * (traces[0, i] - traces[1, i])
+            a = traces[0, i] * d_slow
+            b = traces[1, i] * d_fast
+            traces[0, i] = a
+            traces[1, i] = b
+            dw = neg_nu1 * (a - b)
+            clamp_here = clean and not (do_ltp and S[i])
             for q in range(n_io):
                 j = io_idx[q]
-                w[i, j] = w[i, j] + dw
+                x = w[i, j] + dw
+                if clamp_here:
+                    x = min(max(x, lo), hi)
+                w[i, j] = x
+    else:
+        for i in range(n_gr):
+            traces[0, i] = traces[0, i] * d_slow
+            traces[1, i] = traces[1, i] * d_fast
     if gr_any:
+        nu0 = scal[_NU0]
         for i in range(n_gr):
             if S[i]:
                 traces[0, i] = traces[0, i] + one
                 traces[1, i] = traces[1, i] + one
-        if ltp:
-            nu0 = scal[_NU0]
-            for i in range(n_gr):
-                if S[i]:
+                if ltp:
                     for j in range(n_pk):
-                        w[i, j] = w[i, j] + nu0
+                        x = w[i, j] + nu0
+                        if clean:
+                            x = min(max(x, lo), hi)
+                        w[i, j] = x
     if not (ltd or ltp):
-        return
-    # clamp as torch's clamp_ (min(max(w, lo), hi)); only what changed when the rest is clean
-    lo = scal[_LO]
-    hi = scal[_HI]
-    if ints[_CLEAN]:
-        for i in range(n_gr):
-            if ltp and S[i]:
-                for j in range(n_pk):
-                    w[i, j] = min(max(w[i, j], lo), hi)
-            elif ltd:
-                for q in range(n_io):
-                    j = io_idx[q]
-                    w[i, j] = min(max(w[i, j], lo), hi)
-    else:
+        return True
+    if not clean:  # clamp as torch's clamp_ (min(max(w, lo), hi)), the whole matrix
         for i in range(n_gr):
             for j in range(n_pk):
                 w[i, j] = min(max(w[i, j], lo), hi)
     ints[_CHANGED] = 1
+    return True
 
 
 # ---------------------------------------------------------------------------------- the plan
@@ -302,8 +334,14 @@ def _unsupported(cn: CerebellarNetwork) -> list[str]:
 def tensor_version(t: torch.Tensor) -> int:
     """The version counter torch bumps on every in-place write to ``t`` (autograd's own check).
 
-    torch exposes it only as ``Tensor._version``; this is the one place that reads it."""
+    torch exposes it only as ``Tensor._version``; this and :func:`tensor_versions` are the only
+    places that read it."""
     return t._version  # noqa: SLF001 - torch has no public accessor for the in-place version
+
+
+def tensor_versions(a: torch.Tensor, b: torch.Tensor, c: torch.Tensor, d: torch.Tensor) -> tuple[int, int, int, int]:
+    """:func:`tensor_version` of four tensors in one call (the engine's per-step checks)."""
+    return a._version, b._version, c._version, d._version  # noqa: SLF001 - as tensor_version
 
 
 class FusedEngine:
@@ -422,6 +460,13 @@ class FusedEngine:
         self._clean_version = -1  #: gr_pk.w's version at which every weight was last known in bounds
         # the MF and LIF spike versions the float spikes were made from (-1: remake them)
         self._mirror = (-1, -1)
+        self._args = None  # the kernel's arguments, kept while their arrays are the same
+        self._w_version = -1  # gr_pk.w's version during the step
+        # the kernel calls torch's sgemm_ itself (blas.py) if the weights are as torch.mm takes them
+        contiguous = all(t.is_contiguous() and t.dtype == torch.float32 for t in self._w)
+        self._blas = sgemm_address() if contiguous else 0
+        self._blas_dims = np.zeros(6, dtype=np.int32)
+        self._args_key: tuple = (None,) * 5
 
     def _build_csr(self, w: torch.Tensor) -> None:
         """MF->GR's non-zero weights row by row (CSR), remade whenever ``w`` is written."""
@@ -456,57 +501,100 @@ class FusedEngine:
         dcn_noise: torch.Tensor | None = None,
     ) -> None:
         """One step (spikes ``[1, n]`` bool tensors; noise ``[1, n]`` float32 mV or None)."""
-        cn = self.cn
-        # the float spikes are still those the last step wrote unless MF's or the LIF spikes
-        # were written since through torch (reset_state_variables, load_state_dict)
-        m_v, s_v = self._mirror
-        if tensor_version(self._mf_s) != m_v or tensor_version(self._S_t) != s_v:
-            np.copyto(self._mf_np, self._mf_s_np.reshape(-1))
-            np.copyto(self._gr_np, self._S[self._slices[0]])
-        w_mg, w_t, w_ip, w_pd, w_md = self._w
-        if tensor_version(w_mg) != self._csr_version:
-            self._build_csr(w_mg)
-        rule = self._rule
-        learn = bool(cn.network.learning)
-        if learn:
-            if rule.traces is None or rule.traces.shape[-1] != cn.gr.n:
-                rule.ensure_state()
-            traces = self._np(rule.traces)[:, 0, :]
-        else:
-            traces = self._empty.reshape(2, 0)
-        gr_many = np.count_nonzero(self._gr_np) > 2
-        mf_many = np.count_nonzero(self._mf_np) > 2
-        # flags: learn, clean, noise given, and which dense products are done already
-        ints = self._ints
-        ints[_LEARN:_HAS_DCN_NOISE + 1] = (
-            learn, tensor_version(w_t) == self._clean_version, pk_noise is not None, dcn_noise is not None,
-        )
-        ints[_DONE_MF_GR:_DONE_MF_DCN + 1] = (0, gr_many, mf_many)
         mf_now, io_now = mf_spikes.numpy(), io_spikes.numpy()
-        args = (
-            mf_now, io_now, self._io_s_np,
-            self._empty if pk_noise is None else pk_noise.numpy(),
-            self._empty if dcn_noise is None else dcn_noise.numpy(),
-            self._F, self._S, *self._x_np, self._C, self._mf_np, self._gr_np, self._scal, ints,
-            self._np(w_ip), self._np(w_pd), self._np(w_t), traces,
-            self._csr[0], self._csr[1], self._csr[2], self._count, self._np(w_md), self._io_idx,
-        )
-        # a product whose source had more than two spikes: the same BLAS call as
-        # Connection.compute now (float32 sums of three or more terms depend on their order);
-        # the kernel does the others, or returns early asking for MF->GR's
-        x_gr, x_pk, x_dcn = self._x_t
-        if gr_many:
-            torch.mm(self._gr_f, w_t, out=x_pk)
-        if mf_many:
-            torch.mm(self._mf_f, w_md, out=x_dcn)
-        _kernel(*args)
-        if not ints[_DONE_MF_GR]:
-            torch.mm(self._mf_f, w_mg, out=x_gr)
-            ints[_DONE_MF_GR] = 1
-            _kernel(*args)
-        if ints[_CHANGED]:
-            self._clean_version = tensor_version(w_t)
+        args = self.begin_step(mf_now, io_now, None if pk_noise is None else pk_noise.numpy(),
+                               None if dcn_noise is None else dcn_noise.numpy())
+        if not network_kernel(*args):
+            self.mf_gr_product()
+            network_kernel(*args)
         # Input.forward (s = x): this step's input spikes become the layers' spikes, in place
         np.copyto(self._mf_s_np, mf_now)
         np.copyto(self._io_s_np, io_now)
-        self._mirror = (tensor_version(self._mf_s), tensor_version(self._S_t))
+        self.end_step()
+
+    # ------------------------------------------------------------------ the step in three parts
+    # (for a compiled caller that runs the kernel itself, :mod:`cerebellum_snn.fused_controller`)
+    def begin_step(self, mf_now: np.ndarray, io_now: np.ndarray, pk_noise: np.ndarray | None,
+                   dcn_noise: np.ndarray | None) -> tuple:
+        """Make ready one step on the given numpy input buffers (``[1, n]``; noise None for none)
+        and return the arguments of :func:`network_kernel`: checks what was written through
+        torch since the last step, sets the step's flags and makes the dense products that
+        need BLAS. The caller runs the kernel, then :meth:`mf_gr_product` and the kernel again
+        if it returned False, then copies the input spikes into
+        :meth:`input_layer_spikes` (``Input.forward``) and calls :meth:`end_step`."""
+        cn = self.cn
+        w_mg, w_t, w_ip, w_pd, w_md = self._w
+        ints = self._ints
+        # the float spikes are still those the last step wrote unless MF's or the LIF spikes
+        # were written since through torch (reset_state_variables, load_state_dict); the
+        # kernel's numpy writes bump no version, so the versions read here hold after the step
+        v_mf, v_s, v_mg, v_w = tensor_versions(self._mf_s, self._S_t, w_mg, w_t)
+        if v_mf != self._mirror[0] or v_s != self._mirror[1]:
+            np.copyto(self._mf_np, self._mf_s_np.reshape(-1))
+            np.copyto(self._gr_np, self._S[self._slices[0]])
+            self._mirror = (v_mf, v_s)
+        if v_mg != self._csr_version:
+            self._build_csr(w_mg)
+            self._args = None
+        if ints[_CHANGED]:  # the last step's kernel clamped all it changed: in bounds at that version
+            self._clean_version = self._w_version
+            ints[_CHANGED] = 0
+        self._w_version = v_w
+        ints[_CLEAN] = v_w == self._clean_version
+        learn = cn.network.learning
+        ints[_LEARN] = learn
+        traces_t = None
+        if learn:
+            rule = self._rule
+            traces_t = rule.traces
+            if traces_t is None or (traces_t is not self._args_key[4] and traces_t.shape[-1] != cn.gr.n):
+                rule.ensure_state()
+                traces_t = rule.traces
+        args = self._args
+        key = self._args_key
+        if (args is None or mf_now is not key[0] or io_now is not key[1] or pk_noise is not key[2]
+                or dcn_noise is not key[3] or traces_t is not key[4]):
+            traces = self._empty.reshape(2, 0) if traces_t is None else self._np(traces_t)[:, 0, :]
+            ints[_HAS_PK_NOISE] = pk_noise is not None
+            ints[_HAS_DCN_NOISE] = dcn_noise is not None
+            args = (
+                mf_now, io_now, self._io_s_np,
+                self._empty if pk_noise is None else pk_noise,
+                self._empty if dcn_noise is None else dcn_noise,
+                self._F, self._S, *self._x_np, self._C, self._mf_np, self._gr_np, self._scal, ints,
+                self._np(w_ip), self._np(w_pd), self._np(w_t), traces,
+                self._csr[0], self._csr[1], self._csr[2], self._count, self._np(w_md), self._io_idx,
+                self._blas, self._blas_dims, *SGEMM_CONSTS, self._np(w_mg),
+            )
+            self._args, self._args_key = args, (mf_now, io_now, pk_noise, dcn_noise, traces_t)
+        if self._blas:  # the kernel makes every product itself (and leaves the DONE flags at 0)
+            return args
+        # a product whose source had more than two spikes: the same BLAS call as
+        # Connection.compute now (float32 sums of three or more terms depend on their order);
+        # the kernel does the others, or returns early asking for MF->GR's
+        gr_many = np.count_nonzero(self._gr_np) > 2
+        mf_many = np.count_nonzero(self._mf_np) > 2
+        ints[_DONE_MF_GR] = 0
+        ints[_DONE_GR_PK] = gr_many
+        ints[_DONE_MF_DCN] = mf_many
+        if gr_many:
+            torch.mm(self._gr_f, w_t, out=self._x_t[1])
+        if mf_many:
+            torch.mm(self._mf_f, w_md, out=self._x_t[2])
+        return args
+
+    def mf_gr_product(self) -> None:
+        """MF->GR by BLAS (the kernel returned early: a GR cell got three or more MF spikes)."""
+        torch.mm(self._mf_f, self._w[0], out=self._x_t[0])
+        self._ints[_DONE_MF_GR] = 1
+
+    def input_layer_spikes(self) -> tuple[np.ndarray, np.ndarray]:
+        """The MF and IO layers' spike buffers ``[1, n]`` (the layers' ``s``, in place)."""
+        return self._mf_s_np, self._io_s_np
+
+    def end_step(self) -> None:
+        """Bookkeeping after the kernel ran (and the input spikes were copied); the next
+        :meth:`begin_step` does it too, so a caller stepping continuously may leave it out."""
+        if self._ints[_CHANGED]:  # the kernel clamped all it changed: w is known in bounds
+            self._clean_version = self._w_version
+            self._ints[_CHANGED] = 0
