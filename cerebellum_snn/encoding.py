@@ -6,7 +6,8 @@ over the configured range and fires with probability ``r_i dt`` per step::
 
     r_i(x) = r_base + (r_max - r_base) exp(-(x - c_i)^2 / (2 sigma^2)),  sigma = rf_width * spacing
 
-(values outside the range are clipped to it, so the edge fibres keep coding saturation).
+(values outside the range are clipped to it, so the edge fibres keep coding saturation). A layer
+of several MF copies (:mod:`cerebellum_snn.scaling`) repeats one copy's centres in each copy.
 Gaussian receptive fields follow the EDLUT cerebellar controllers (Luque et al. 2011; Abadia et
 al. 2021, who use 10 box-shaped fields per variable at up to 500 Hz). Rate to spikes
 (``mf_code``): ``bernoulli``, one independent draw per step; or ``regular``, a phase accumulator
@@ -37,6 +38,7 @@ from __future__ import annotations
 import numpy as np
 
 from cerebellum_snn.params import EncodingParams, ParameterError, Problems, SizeParams
+from cerebellum_snn.scaling import copies, mf_copies
 
 __all__ = ["MossyFibreEncoder", "OliveEncoder", "mossy_fibre_problems", "olive_problems", "receptive_field_centres"]
 
@@ -94,12 +96,15 @@ class MossyFibreEncoder:
         self.n_per_variable = n
         self.dt_ms = float(dt_ms)
         self.rng = rng
-        angle_c = receptive_field_centres(n, encoding.angle_range_rad)
-        velocity_c = receptive_field_centres(n, encoding.velocity_range_rad_s)
+        # several copies of the MF layer (cerebellum_snn.scaling) repeat one copy's fields
+        n_mf_copies = mf_copies(copies(sizes.gr, encoding.gr_grid))
+        per_copy = n // n_mf_copies
+        angle_c = np.tile(receptive_field_centres(per_copy, encoding.angle_range_rad), n_mf_copies)
+        velocity_c = np.tile(receptive_field_centres(per_copy, encoding.velocity_range_rad_s), n_mf_copies)
         #: centres of all fibres, in group order (desired angle, desired velocity, measured angle,
         #: measured velocity) [rad or rad/s]
         self.centres = np.concatenate([angle_c, velocity_c, angle_c, velocity_c])
-        spacing = lambda r: (r[1] - r[0]) / max(n - 1, 1)  # noqa: E731
+        spacing = lambda r: (r[1] - r[0]) / max(per_copy - 1, 1)  # noqa: E731
         sig_a = encoding.rf_width * spacing(encoding.angle_range_rad)
         sig_v = encoding.rf_width * spacing(encoding.velocity_range_rad_s)
         self._inv_sigma = 1.0 / np.repeat([sig_a, sig_v, sig_a, sig_v], n)

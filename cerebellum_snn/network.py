@@ -16,9 +16,11 @@ dcn    ``LIFNodes``         deep cerebellar nuclei, agonist half then antagonist
 
 Connections (``Network.connections`` keys; weights are voltage jumps per spike, mV):
 
-- ``("mf", "gr")`` excitatory, partition mapping: granule cell ``g = a * n_v + b`` takes the
+- ``("mf", "gr")`` excitatory, partition mapping: granule cell ``g = c * n_a * n_v + a * n_v + b``
+  (``c`` its copy of the grid, :mod:`cerebellum_snn.scaling`; 0 for a layer of one grid) takes the
   desired-angle fibres of angle bin ``a`` and the desired-velocity fibres of velocity bin ``b``
-  (fibre i of a group belongs to bin ``floor(i * n_bins / n_fibres)``), weight ``mf_gr_mv``; the
+  (fibre i of a group belongs to bin ``floor(i * n_bins / n_fibres)``; with several copies of the
+  MF layer, of the MF copies ``copy_pairs(c)`` and counted within the copy), weight ``mf_gr_mv``; the
   measured-state fibres of the same bins with ``measured_weight * mf_gr_mv``. Each granule cell
   is one cell of a grid over the (angle, velocity) plane, as in the EDLUT models' conjunctive
   MF->GR mapping (Abadia et al. 2021), so for a sinusoid the active cells follow its phase.
@@ -46,6 +48,7 @@ from bindsnet.network.topology import Connection
 
 from cerebellum_snn.learning import CerebellarSTDP
 from cerebellum_snn.params import CerebellumParams, LIFParams
+from cerebellum_snn.scaling import copies, copy_pairs, mf_copies
 
 __all__ = ["CerebellarNetwork", "build_network", "LAYER_NAMES", "partition_map"]
 
@@ -95,20 +98,26 @@ def _mf_gr_weights(params: CerebellumParams) -> torch.Tensor:
     sizes, enc, con = params.sizes, params.encoding, params.connectivity
     n = sizes.mf_per_variable
     n_a, n_v = enc.gr_grid
+    n_copies = copies(sizes.gr, enc.gr_grid)
+    per_copy = n // mf_copies(n_copies)  # fibres per variable in one MF copy
     w = np.zeros((sizes.mf, sizes.gr), dtype=np.float32)
-    gr_angle_bin = np.arange(sizes.gr) // n_v
-    gr_velocity_bin = np.arange(sizes.gr) % n_v
-    angle_bin = partition_map(n, n_a)
-    velocity_bin = partition_map(n, n_v)
-    for group, (bins, gr_bins, scale) in enumerate(
+    cell = np.arange(sizes.gr) % (n_a * n_v)  # the cell within its grid copy
+    pairs = np.array(copy_pairs(n_copies)).repeat(n_a * n_v, axis=0)  # (angle, velocity) MF copy of each GR
+    gr_angle = (pairs[:, 0], cell // n_v)
+    gr_velocity = (pairs[:, 1], cell % n_v)
+    fibre = np.arange(n)
+    angle = (fibre // per_copy, partition_map(per_copy, n_a)[fibre % per_copy])
+    velocity = (fibre // per_copy, partition_map(per_copy, n_v)[fibre % per_copy])
+    for group, (fibres, grs, scale) in enumerate(
         [
-            (angle_bin, gr_angle_bin, 1.0),
-            (velocity_bin, gr_velocity_bin, 1.0),
-            (angle_bin, gr_angle_bin, enc.measured_weight),
-            (velocity_bin, gr_velocity_bin, enc.measured_weight),
+            (angle, gr_angle, 1.0),
+            (velocity, gr_velocity, 1.0),
+            (angle, gr_angle, enc.measured_weight),
+            (velocity, gr_velocity, enc.measured_weight),
         ]
     ):
-        block = bins[:, None] == gr_bins[None, :]
+        # a fibre drives a granule cell where both are of the same MF copy and the same bin
+        block = (fibres[0][:, None] == grs[0][None, :]) & (fibres[1][:, None] == grs[1][None, :])
         w[group * n : (group + 1) * n] = np.where(block, con.mf_gr_mv * scale, 0.0)
     return torch.from_numpy(w)
 

@@ -21,6 +21,8 @@ import math
 import typing
 from dataclasses import field
 
+from cerebellum_snn.scaling import ScalingParams, resolve
+
 __all__ = [
     "ParameterError",
     "SizeParams",
@@ -35,6 +37,7 @@ __all__ = [
     "ConnectivityParams",
     "DelayParams",
     "NoiseParams",
+    "ScalingParams",
     "CerebellumParams",
 ]
 
@@ -399,25 +402,22 @@ class CerebellumParams:
     decoding: DecodingParams = field(default_factory=DecodingParams)
     delays: DelayParams = field(default_factory=DelayParams)
     noise: NoiseParams = field(default_factory=NoiseParams)
+    #: how GR->PK weights, learning rates, MF count, MF->DCN weight follow sizes.gr (:mod:`.scaling`)
+    scaling: ScalingParams = field(default_factory=ScalingParams)
     #: GR->PK weights to start from instead of the seeded random ones: a path to a file the
     #: experiment loads (``experiments/``, not this package); None: the seeded initial weights
     init_weights: str | None = None
 
     def __post_init__(self) -> None:
-        problems: Problems = []
+        # the scaling rule's values replace the written ones (frozen: set in place), with the size checks
+        groups, problems = resolve(self.sizes, self.learning, self.connectivity, self.encoding, self.scaling)
+        for name, group in groups.items():
+            object.__setattr__(self, name, group)
         path = self.init_weights
         if not (path is None or (isinstance(path, str) and path.strip() and "\0" not in path and len(path) <= 4096)):
             shown = repr(path) if not isinstance(path, str) or len(path) <= 80 else repr(path[:77]) + "..."
             problems.append(("init_weights", "must be None (seeded initial weights) or a non-empty path string of at "
                                              f"most 4096 characters without NUL, got {shown}"))
-        n_a, n_v = self.encoding.gr_grid
-        if n_a * n_v != self.sizes.gr:
-            problems.append(("encoding.gr_grid", f"product must equal sizes.gr ({self.sizes.gr}), got {n_a} x {n_v} = "
-                                                 f"{n_a * n_v}"))
-        if n_a > self.sizes.mf_per_variable or n_v > self.sizes.mf_per_variable:
-            problems.append(("encoding.gr_grid", "bins must be <= mossy fibres per variable "
-                                                 f"({self.sizes.mf_per_variable}) so every bin gets one, got "
-                                                 f"{self.encoding.gr_grid}"))
         balanced = self.balanced_nu0
         tol = self.learning.drift_tolerance
         if balanced > 0 and abs(self.learning.nu0 / balanced - 1.0) > tol:

@@ -13,6 +13,7 @@ from cerebellum_snn.params import (
     LearningParams,
     LIFParams,
     ParameterError,
+    ScalingParams,
     SizeParams,
 )
 
@@ -87,9 +88,14 @@ def test_group_field_checks():
 
 
 def test_grid_must_match_granule_count():
+    # the scaling rule builds whole copies of the grid: sizes.gr must be a multiple of its cells
     with pytest.raises(ParameterError) as err:
         CerebellumParams(encoding=EncodingParams(gr_grid=(10, 9)))
-    assert err.value.problems[0][0] == "encoding.gr_grid"
+    assert err.value.problems[0][0] == "sizes.gr"
+    # without the rule, the grid must be the whole layer
+    with pytest.raises(ParameterError) as err:
+        CerebellumParams(encoding=EncodingParams(gr_grid=(10, 9)), scaling=ScalingParams(rule="none"))
+    assert [name for name, _ in err.value.problems] == ["encoding.gr_grid"]
 
 
 def test_unbalanced_nu0_is_rejected_unless_allowed():
