@@ -1,7 +1,9 @@
 # gr_count.yaml with the granule cells' drive held: a 10 x 10 grid gives each granule cell two
 # mossy fibres of each desired variable, the finer grids one, so there the MF->GR weight is
 # doubled (2.8 -> 5.6 mV) to give the same mean depolarisation. Tests docs/ablations.md's reading
-# that the finer grids fail because their granule cells stay below threshold.
+# that the finer grids fail because their granule cells stay below threshold. Every grid here is
+# the whole layer (one copy), so the scaling rule (cerebellum.scaling) changes nothing; the rule's
+# own sweep is gr_count_rule.yaml.
 base: ../ff_pd.yaml
 grid:
   gr_count:
