@@ -28,7 +28,8 @@ resolved parameter set (a run's ``config.yaml``) resolves to itself. With one co
 ``reference_copies: 1`` (the main job) nothing is changed at all. ``rule: none`` switches the rule
 off: the old behaviour, where ``sizes.gr`` must equal the grid's cells and nothing is rescaled.
 
-Torch-free and free of the rest of the package (``cerebellum_snn.params`` imports it).
+Torch-free; imports nothing of the package at load (``cerebellum_snn.params`` imports this module,
+and :class:`ScalingParams` raises its ``ParameterError``, imported when first needed).
 """
 
 from __future__ import annotations
