@@ -7,7 +7,8 @@ over the configured range and fires with probability ``r_i dt`` per step::
 
     r_i(x) = r_base + (r_max - r_base) exp(-(x - c_i)^2 / (2 sigma^2)),  sigma = rf_width * spacing
 
-(values outside the range are clipped to it, so the edge fibres keep coding saturation).
+(values outside the range are clipped to it, so the edge fibres keep coding saturation). A layer
+of several MF copies (:mod:`cerebellum_snn.scaling`) repeats one copy's centres in each copy.
 Gaussian receptive fields follow the EDLUT cerebellar controllers (Luque et al. 2011; Abadia et
 al. 2021, who use 10 box-shaped fields per variable at up to 500 Hz). Rate to spikes
 (``mf_code``): ``bernoulli``, one independent draw per step; or ``regular``, a phase accumulator
@@ -38,6 +39,7 @@ from __future__ import annotations
 import numpy as np
 
 from cerebellum_snn.params import EncodingParams, ParameterError, Problems, SizeParams
+from cerebellum_snn.scaling import grid_copies, mf_copies
 
 __all__ = ["MossyFibreEncoder", "OliveEncoder", "mossy_fibre_problems", "olive_problems", "receptive_field_centres"]
 
@@ -99,10 +101,13 @@ class MossyFibreEncoder:
         self.acceleration = encoding.acceleration_fibres
         ranges = [encoding.angle_range_rad, encoding.velocity_range_rad_s, encoding.angle_range_rad,
                   encoding.acceleration_range_rad_s2 if self.acceleration else encoding.velocity_range_rad_s]
+        # several copies of the MF layer (cerebellum_snn.scaling) repeat one copy's fields
+        n_mf_copies = mf_copies(grid_copies(sizes, encoding))
+        per_copy = n // n_mf_copies
         #: centres of all fibres, in group order (desired angle, desired velocity, measured angle,
         #: measured velocity or desired acceleration) [rad, rad/s or rad/s^2]
-        self.centres = np.concatenate([receptive_field_centres(n, r) for r in ranges])
-        spacing = lambda r: (r[1] - r[0]) / max(n - 1, 1)  # noqa: E731
+        self.centres = np.concatenate([np.tile(receptive_field_centres(per_copy, r), n_mf_copies) for r in ranges])
+        spacing = lambda r: (r[1] - r[0]) / max(per_copy - 1, 1)  # noqa: E731
         self._inv_sigma = 1.0 / np.repeat([encoding.rf_width * spacing(r) for r in ranges], n)
         self._low = np.repeat([r[0] for r in ranges], n)
         self._high = np.repeat([r[1] for r in ranges], n)
