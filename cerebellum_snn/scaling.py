@@ -122,8 +122,9 @@ def resolve(sizes, learning, connectivity, encoding, scaling) -> tuple[dict, lis
     if n_1d:  # one-dimensional cells after the grid: one copy, never replicated
         if cells + n_1d != sizes.gr:
             return {}, [("encoding.gr_grid", f"product + sum(gr_1d) must equal sizes.gr ({sizes.gr}), got "
-                                             f"{n_a} x {n_v} = {cells} + {n_1d} one-dimensional (encoding.gr_1d); the scaling "
-                                             "rule does not replicate a layer with one-dimensional cells")]
+                                             f"{n_a} x {n_v} = {cells} + {n_1d} one-dimensional (encoding.gr_1d); "
+                                             "the scaling rule does not replicate a layer with one-dimensional "
+                                             "cells")]
         return {}, _grid_problems(sizes, encoding, 1)
     if scaling.rule != "replicate":
         if cells != sizes.gr:
