@@ -75,7 +75,7 @@ __all__ = ["FusedEngine", "network_kernel", "tensor_version"]
 # ---------------------------------------------------------------------------------- the kernel
 #: ``ints`` slots of the kernel
 (_N_GR, _N_PK, _N_DCN, _LEARN, _CLEAN, _HAS_PK_NOISE, _HAS_DCN_NOISE, _DO_LTP, _DO_LTD, _CHANGED,
- _N_MF, _DONE_MF_GR, _DONE_GR_PK, _DONE_MF_DCN) = range(14)
+ _N_MF, _DONE_MF_GR, _DONE_GR_PK, _DONE_MF_DCN, _MF_GR_TERMS) = range(15)
 #: ``scal`` slots of the kernel (float32)
 _DT, _D_SLOW, _D_FAST, _NU0, _NEG_NU1, _LO, _HI = range(7)
 
@@ -90,11 +90,35 @@ def _rows_sum(src, w, out):
                 out[j] = out[j] + w[i, j]
 
 
+def order_free_terms(values: np.ndarray, most: int) -> int:
+    """The largest n <= ``most`` such that a float32 sum of any n of ``values`` has one value in
+    every order of additions (at least 2: ``a + b`` is rounded once whichever comes first).
+
+    Beyond two terms this is known only when every value is the same ``w`` (the MF->GR weights of
+    :mod:`cerebellum_snn.network`, one per connection): the sums a binary tree of n leaves can
+    give are ``S(n) = {fl(a + b): a in S(k), b in S(n - k)}``, and n counts while every ``S(m)``,
+    m <= n, holds one value. Adding an exact zero changes no sum, and with 0/1 spikes BLAS's
+    products are exact, so any summation order BLAS takes is such a tree.
+    """
+    if values.size == 0 or np.any(values != values[0]) or most <= 2:
+        return 2
+    w = np.float32(values[0])
+    sums = {1: {w}}
+    n = 1
+    while n < most:
+        m = n + 1
+        sums[m] = {np.float32(a + b) for k in range(1, m) for a in sums[k] for b in sums[m - k]}
+        if len(sums[m]) != 1:
+            break
+        n = m
+    return max(n, 2)
+
+
 @numba.njit(cache=True)
-def _csr_sum(src, indptr, indices, data, out, count):
+def _csr_sum(src, indptr, indices, data, out, count, limit):
     """``out = src @ w`` from the rows of ``w`` in CSR form; False (out is then not used) if a
-    target got a third non-zero term (its float32 sum would then depend on the order). ``count``
-    is zeros before and after."""
+    target got more than ``limit`` non-zero terms (its float32 sum could then depend on the
+    order; :func:`order_free_terms`). ``count`` is zeros before and after."""
     out[:] = 0.0
     ok = True
     for i in range(src.shape[0]):
@@ -102,7 +126,7 @@ def _csr_sum(src, indptr, indices, data, out, count):
             for p in range(indptr[i], indptr[i + 1]):
                 j = indices[p]
                 count[j] += 1
-                if count[j] > 2:
+                if count[j] > limit:
                     ok = False
                 out[j] = out[j] + data[p]
     for i in range(src.shape[0]):  # count back to zeros, touching only what was counted
@@ -184,7 +208,7 @@ def network_kernel(mf_now, io_now, io_prev, pk_noise, dcn_noise, F, S, x_gr, x_p
             sgemm_row(blas, blas_dims, blas_consts, blas_flags, mf_f, w_mf_dcn, x_dcn)
             ints[_DONE_MF_DCN] = 1
     if not ints[_DONE_MF_GR]:
-        if _csr_sum(mf_f, mg_indptr, mg_indices, mg_data, x_gr, count):
+        if _csr_sum(mf_f, mg_indptr, mg_indices, mg_data, x_gr, count, ints[_MF_GR_TERMS]):
             ints[_DONE_MF_GR] = 1
         elif blas != 0:
             sgemm_row(blas, blas_dims, blas_consts, blas_flags, mf_f, w_mf_gr, x_gr)
@@ -420,7 +444,7 @@ class FusedEngine:
         )
         # (float32 of the float64 values, as torch casts a Python scalar for a float32 tensor;
         # the decays are already float32)
-        self._ints = np.zeros(14, dtype=np.int64)
+        self._ints = np.zeros(15, dtype=np.int64)
         self._ints[[_N_GR, _N_PK, _N_DCN]] = sizes
         self._ints[_DO_LTP] = bool(rule.nu0)
         self._ints[_DO_LTD] = bool(rule.nu1)
@@ -475,6 +499,8 @@ class FusedEngine:
         indptr = np.zeros(a.shape[0] + 1, dtype=np.int64)
         np.cumsum(np.bincount(rows, minlength=a.shape[0]), out=indptr[1:])
         self._csr = (indptr, cols.astype(np.int64), a[rows, cols].astype(np.float32))
+        in_degree = int(np.bincount(cols, minlength=a.shape[1]).max()) if cols.size else 0
+        self._ints[_MF_GR_TERMS] = order_free_terms(self._csr[2], in_degree)
         self._csr_version = tensor_version(w)
 
     def _np(self, t: torch.Tensor) -> np.ndarray:

@@ -171,13 +171,15 @@ def test_engine_is_a_runtime_choice_not_a_model_parameter():
 
 @pytest.mark.parametrize(
     "sizes",
-    [None, {"mf": 400, "gr": 10000, "grid": (100, 100)}, {"mf": 160, "gr": 1000, "grid": (25, 40)}],
-    ids=["default", "gr10000", "gr1000"],
+    [None, {"mf": 400, "gr": 10000, "grid": (100, 100)}, {"mf": 160, "gr": 1000, "grid": (25, 40)},
+     {"mf": 80, "gr": 900, "grid": (10, 10)}, {"mf": 80, "gr": 900, "grid": (10, 10), "measured_weight": 1.0}],
+    ids=["default", "gr10000", "gr1000", "replicate900", "replicate900_measured"],
 )
 def test_every_product_path_matches_network_run(sizes):
-    """Random input spikes from sparse to dense, so the kernel's sparse sums (at most two terms),
-    its early return for MF->GR and the BLAS products before it are all taken; state and weights
-    equal to Network.run's after every step."""
+    """Random input spikes from sparse to dense, so the kernel's sparse sums (at most two terms;
+    for the replicated layer's equal MF->GR weights up to :func:`order_free_terms`, 4 inputs per
+    cell, 8 with the measured state), its early return for MF->GR and the BLAS products before it
+    are all taken; state and weights equal to Network.run's after every step."""
     from cerebellum_snn.params import EncodingParams, SizeParams
 
     p = CerebellumParams()
@@ -185,7 +187,8 @@ def test_every_product_path_matches_network_run(sizes):
         p = dataclasses.replace(
             p,
             sizes=SizeParams(mf=sizes["mf"], gr=sizes["gr"]),
-            encoding=dataclasses.replace(EncodingParams(), gr_grid=sizes["grid"]),
+            encoding=dataclasses.replace(EncodingParams(), gr_grid=sizes["grid"],
+                                         measured_weight=sizes.get("measured_weight", 0.0)),
         )
     a = build_network(p, 1.0, torch.Generator().manual_seed(3))
     b = build_network(p, 1.0, torch.Generator().manual_seed(3))
@@ -233,3 +236,25 @@ def test_a_lower_weight_bound_clamps_alike_in_both_engines():
     assert_same(a, b, wa, wb)
     assert torch.equal(wa, wb)
     assert float(wa.min()) == pytest.approx(1.0) and (wa == 1.0).sum() > 100
+
+
+def test_order_free_terms_by_hand():
+    """n copies of one float32 value: every binary tree of additions gives one value up to n; a
+    value whose 3-term sums differ by order, or unequal values, allow two."""
+    from cerebellum_snn.fused import order_free_terms
+
+    f = np.float32
+    assert order_free_terms(np.full(4, 2.8, f), 4) == 4  # (2w + w) + w == 2w + 2w for w = f32(2.8)
+    assert f(f(f(f(2.8) * 2) + f(2.8)) + f(2.8)) == f(f(2.8) * 2) + f(f(2.8) * 2)
+    assert order_free_terms(np.array([1.0, 2.0], f), 8) == 2
+    assert order_free_terms(np.full(3, 0.1, f), 2) == 2
+    # seven copies of f32(2.8): left to right gives 19.599998, (((w + w) + w) + (w + w)) + (w + w)
+    # gives 19.6, so the count stops at six
+    w = f(2.8)
+    left = f(0.0)
+    for _ in range(7):
+        left = f(left + w)
+    two = f(w + w)
+    other = f(f(f(two + w) + two) + two)
+    assert left != other
+    assert order_free_terms(np.full(8, 2.8, f), 8) == 6
