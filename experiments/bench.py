@@ -25,7 +25,9 @@ learning on, membrane noise on), in one process on one thread (``torch.set_num_t
   loop (the in-process reference), and the same for the other engines.
 - ``scaling_us_per_step``: the closed loop with the fastest engine for GR = 100, 1000, 10000
   (``sizes.gr`` with ``encoding.gr_grid`` 10 x 10, 25 x 40, 100 x 100 and ``sizes.mf`` 80, 160,
-  400 so that each grid dimension is <= mf / 4), and ``scaling_network_us_per_step``, the
+  400 so that each grid dimension is <= mf / 4), ``"1000_rule"`` and ``"10000_rule"`` the same
+  sizes as the scaling rule builds them from ``sizes.gr`` alone (copies of the 10 x 10 grid on
+  copies of the MF layer: 320 and 800 fibres), and ``scaling_network_us_per_step``, the
   network step with learning alone; ``scaling_us_per_step["100000"]``, GR 100,000 (grid
   250 x 400, MF 1,600; 200-step trials; 16 M GR->PK weights) where the memory allows
   (``scaling_100000`` says how it was run or why not; not with ``--quick``).
@@ -55,7 +57,11 @@ import time
 from .bench_parts import ClosedLoop, config_path, machine, main_job_wall_s, median, time_parts, time_plant_and_logging
 
 ENGINES = ("fused", "bindsnet", "network_run")
-SCALING = {100: ((10, 10), 80), 1000: ((25, 40), 160), 10000: ((100, 100), 400)}
+#: key -> (GR, grid, MF): one grid as fine as the size (the keys other tools read), and the
+#: scaling rule's layers, ``sizes.gr`` alone (copies of the 10 x 10 grid, the MF layer copied
+#: and the rates and weights scaled by cerebellum_snn.scaling)
+SCALING = {"100": (100, (10, 10), 80), "1000": (1000, (25, 40), 160), "10000": (10000, (100, 100), 400),
+           "1000_rule": (1000, None, None), "10000_rule": (10000, None, None)}
 #: the largest size, closed loop only, fewer steps, where the memory allows: 16 M GR->PK weights
 #: (64 MB) and the dense MF->GR matrix (1,600 x 100,000 float32, 640 MB)
 LARGE = (100000, (250, 400), 1600, 200)  # GR, grid, MF, steps a trial
@@ -105,33 +111,35 @@ def _measure(cfg, engines, repeats: int) -> tuple[dict, dict, dict]:
 
 
 # ------------------------------------------------------------------------------ scaling
-def _sized(cfg, gr: int, grid: tuple[int, int], mf: int):
+def _sized(cfg, gr: int, grid: tuple[int, int] | None, mf: int | None):
+    """``cfg`` with GR = ``gr`` on a grid ``grid`` and ``mf`` fibres; None, None: ``sizes.gr``
+    alone, the rest by the scaling rule."""
     cb = cfg.cerebellum
-    cb = dataclasses.replace(
-        cb,
-        sizes=dataclasses.replace(cb.sizes, gr=gr, mf=mf),
-        encoding=dataclasses.replace(cb.encoding, gr_grid=grid),
-    )
+    if grid is None:
+        cb = dataclasses.replace(cb, sizes=dataclasses.replace(cb.sizes, gr=gr))
+    else:
+        cb = dataclasses.replace(cb, sizes=dataclasses.replace(cb.sizes, gr=gr, mf=mf),
+                                 encoding=dataclasses.replace(cb.encoding, gr_grid=grid))
     return dataclasses.replace(cfg, cerebellum=cb, runtime=dataclasses.replace(cfg.runtime, engine="fused"))
 
 
 def _scaling(cfg, repeats: int, steps: int) -> tuple[dict[str, float], dict[str, float]]:
     """Closed loop and network step (fused) per GR size, the sizes interleaved per repeat."""
     loops, recs = {}, {}
-    for gr, (grid, mf) in SCALING.items():
+    for key, (gr, grid, mf) in SCALING.items():
         c = _sized(cfg, gr, grid, mf)
         c = dataclasses.replace(c, trajectory=dataclasses.replace(c.trajectory, duration_s=steps * c.dt_s))
-        loops[gr] = ClosedLoop(c, "fused")
-        loops[gr].trial_us_per_step()  # warm-up
-        recs[gr] = loops[gr].record()
-    loop_runs = {gr: [] for gr in SCALING}
-    net_runs = {gr: [] for gr in SCALING}
+        loops[key] = ClosedLoop(c, "fused")
+        loops[key].trial_us_per_step()  # warm-up
+        recs[key] = loops[key].record()
+    loop_runs = {key: [] for key in SCALING}
+    net_runs = {key: [] for key in SCALING}
     for _ in range(repeats):
-        for gr, loop in loops.items():
-            loop_runs[gr].append(loop.trial_us_per_step())
-            net_runs[gr].append(time_parts(loop.cfg, "fused", recs[gr])["network"])
-    return ({str(gr): median(v) for gr, v in loop_runs.items()},
-            {str(gr): median(v) for gr, v in net_runs.items()})
+        for key, loop in loops.items():
+            loop_runs[key].append(loop.trial_us_per_step())
+            net_runs[key].append(time_parts(loop.cfg, "fused", recs[key])["network"])
+    return ({key: median(v) for key, v in loop_runs.items()},
+            {key: median(v) for key, v in net_runs.items()})
 
 
 def _available_bytes() -> int:

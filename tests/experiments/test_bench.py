@@ -21,7 +21,8 @@ def test_bench_json_has_the_documented_keys():
     assert set(result["per_step_us"]) == {"fused", "bindsnet", "network_run"}
     for parts in result["per_step_us"].values():
         assert {"encoders", "network_step", "learning_rule", "decoder", "plant", "logging"} <= set(parts)
-    assert {"100", "1000", "10000"} <= set(result["scaling_us_per_step"]) <= {"100", "1000", "10000", "100000"}
+    sizes = {"100", "1000", "10000", "1000_rule", "10000_rule"}
+    assert sizes <= set(result["scaling_us_per_step"]) <= sizes | {"100000"}
     assert isinstance(result["main_job_wall_s"], float) and result["main_job_wall_s"] > 0
     assert result["fastest_engine"] in result["per_step_us"]
     assert result["machine"]["nproc"] >= 1 and result["quick"] is True
