@@ -229,48 +229,57 @@ class Config:
                 p += under("ilc", _ilc.delay_problems(self.ilc, self.dt_ms))
         return p
 
-    def _world_problems(self, prefix: str, traj: Trajectory, plant: PlantParams,
-                        disturbance: Disturbance | None = None) -> list[tuple[str, str]]:
-        """The checks of one world (a reference on a plant, and a disturbance): the top-level one, or a
-        phase's own."""
-        p = [(f"{prefix}disturbance.{k}", m)
-             for k, m in disturbance_problems(disturbance or self.disturbance, plant, math.radians(traj.reach_deg))]
+    def _reference_problems(self, key: str, traj: Trajectory, plant: PlantParams) -> list[tuple[str, str]]:
+        """The checks of one reference on a plant, its fields under ``key`` (``trajectory.``,
+        ``phases.2.trajectory.``, ``phases.2.references.1.``)."""
+        p = []
         if not _is_whole(traj.duration_s * 1e3 / self.dt_ms):
-            p.append((f"{prefix}trajectory.duration_s", f"must be a whole number of dt_ms = {self.dt_ms} ms steps, "
-                                                        f"got {traj.duration_s} s"))
+            p.append((f"{key}duration_s", f"must be a whole number of dt_ms = {self.dt_ms} ms steps, "
+                                          f"got {traj.duration_s} s"))
         if traj.highest_frequency_hz * self.dt_s > 0.5:
-            key = "frequencies_hz" if traj.kind == "sum_of_sines" else "frequency_hz"
-            p.append((f"{prefix}trajectory.{key}",
+            field_name = "frequencies_hz" if traj.kind == "sum_of_sines" else "frequency_hz"
+            p.append((f"{key}{field_name}",
                       f"must be at most half the tick rate (1 / (2 dt_ms) = {0.5 / self.dt_s:g} Hz) for the reference "
                       f"to be sampled, got {traj.highest_frequency_hz:g} Hz"))
         limit_deg = math.degrees(plant.arm.angle_limit_rad)
         if traj.reach_deg >= limit_deg:
-            p.append((f"{prefix}trajectory.amplitude_deg",
+            p.append((f"{key}amplitude_deg",
                       f"|offset_deg| + amplitude_deg must stay inside the arm's end stops "
                       f"(plant.arm.angle_limit_rad = {limit_deg:.4g} deg), got {traj.reach_deg:g} deg"))
         return p
 
+    def _disturbance_problems(self, prefix: str, phase: Phase | None = None) -> list[tuple[str, str]]:
+        """The disturbance of ``phase`` (None: the top level) against what the muscles hold over the
+        largest angle its references reach, on its plant."""
+        refs = (self.trajectory,) if phase is None else self.references_of(phase)
+        plant = self.plant if phase is None else self.plant_of(phase)
+        dist = self.disturbance if phase is None else self.disturbance_of(phase)
+        reach_rad = math.radians(max(r.reach_deg for r in refs))
+        return [(f"{prefix}disturbance.{k}", m) for k, m in disturbance_problems(dist, plant, reach_rad)]
+
     def _phase_world_problems(self) -> list[tuple[str, str]]:
-        """Each phase's own reference and plant, and what must not differ between phases."""
+        """Each phase's own references, plant and disturbance, and what must not differ between phases."""
         p = []
         for i, ph in enumerate(self.phases):
             if ph.trajectory is None and ph.plant is None and ph.disturbance is None and ph.references is None:
                 continue
             prefix = f"phases.{i}."
-            dist = self.disturbance_of(ph)
-            found = self._world_problems(prefix, self.trajectory_of(ph), self.plant_of(ph), dist)
-            if ph.trajectory is None:  # the top-level reference, checked there: its reach on this plant
-                found = [(f"{prefix}plant.arm.angle_limit_rad" if k.endswith("amplitude_deg") else k, m)
-                         for k, m in found if k.endswith("amplitude_deg") or ".disturbance." in k]
-            p += found
-            for j, ref in enumerate(ph.references or ()):
-                p += [(k.replace(f"{prefix}trajectory.", f"{prefix}references.{j}."), m)
-                      for k, m in self._world_problems(prefix, ref, self.plant_of(ph), dist)
-                      if k.startswith(f"{prefix}trajectory.")]
-                if not p and ref.duration_s != ph.references[0].duration_s:
-                    p.append((f"{prefix}references.{j}.duration_s",
-                              f"every reference of a phase must have the same duration_s: got {ref.duration_s} s, "
-                              f"the first has {ph.references[0].duration_s} s"))
+            plant = self.plant_of(ph)
+            if ph.references:  # the trials run these (the phase's trajectory is only what they are written over)
+                first = ph.references[0].duration_s
+                for j, ref in enumerate(ph.references):
+                    found = self._reference_problems(f"{prefix}references.{j}.", ref, plant)
+                    if not found and ref.duration_s != first:
+                        found.append((f"{prefix}references.{j}.duration_s",
+                                      f"every reference of a phase must have the same duration_s: got "
+                                      f"{ref.duration_s} s, the first has {first} s"))
+                    p += found
+            elif ph.trajectory is not None:
+                p += self._reference_problems(f"{prefix}trajectory.", ph.trajectory, plant)
+            elif ph.plant is not None:  # the top-level reference, checked there: its reach on this plant
+                p += [(f"{prefix}plant.arm.angle_limit_rad", m)
+                      for k, m in self._reference_problems("", self.trajectory, plant) if k == "amplitude_deg"]
+            p += self._disturbance_problems(prefix, ph)
             if ph.plant is not None:
                 p += [(f"{prefix}plant.{k}" if k not in ("dt_s", "dt_ms") else "dt_ms", m)
                       for k, m in tick_problems(ph.plant, self.dt_s)]
@@ -288,7 +297,8 @@ class Config:
         """Checks between groups that no single group can make (dt_ms is known to be valid)."""
         if not self._dt_valid():
             return []
-        p = self._world_problems("", self.trajectory, self.plant) + self._component_problems()
+        p = self._reference_problems("trajectory.", self.trajectory, self.plant) + self._disturbance_problems("")
+        p += self._component_problems()
         p += self._phase_world_problems()
         if not any(k.startswith("phases") for k, _ in p):
             p += protocol_problems(self)
@@ -312,6 +322,10 @@ class Config:
         if phase.references:
             return phase.references[trial % len(phase.references)]
         return self.trajectory if phase.trajectory is None else phase.trajectory
+
+    def references_of(self, phase: Phase) -> tuple[Trajectory, ...]:
+        """Every reference the trials of ``phase`` run (its list, or its one reference)."""
+        return phase.references or (self.trajectory_of(phase),)
 
     def disturbance_of(self, phase: Phase) -> Disturbance:
         """The disturbance of ``phase``: its own, or the top-level one."""

@@ -150,8 +150,7 @@ def _adaptation(cfg, metrics: dict) -> dict:
 
 
 def _generalize(cfg, metrics: dict) -> dict:
-    trained = {(cfg.trajectory_of(ph, i), cfg.plant_of(ph)) for ph in cfg.phases if ph.learning
-               for i in range(len(ph.references or (None,)))}
+    trained = {(ref, cfg.plant_of(ph)) for ph in cfg.phases if ph.learning for ref in cfg.references_of(ph)}
     rows: dict = {}
     for ph in cfg.phases:
         if ph.learning or ph.references:
