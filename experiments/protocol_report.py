@@ -56,16 +56,33 @@ def collect(sweep_dir: Path, by: str = "feedforward") -> dict[str, list[dict]]:
     return out
 
 
-def _cell(values: list, digits: int = 3) -> str:
-    """``mean (v0, v1, ...)``; a None among them is shown as '-' and left out of the mean."""
-    shown = ["-" if v is None else f"{v:.{digits}f}" for v in values]
+Row = tuple[str, str, list, int]  #: (learner label, quantity, one value per seed or None, digits)
+
+
+def _mean(values: list, digits: int) -> tuple[str, list]:
     real = [v for v in values if v is not None]
-    mean = f"{np.mean(real):.{digits}f}" if real else "-"
+    return (f"{np.mean(real):.{digits}f}" if real else "-"), real
+
+
+def _per_seed(values: list, digits: int) -> str:
+    """``mean (v0, v1, ...)``; a None among them is shown as '-' and left out of the mean."""
+    mean, real = _mean(values, digits)
+    shown = ["-" if v is None else f"{v:.{digits}f}" for v in values]
     missing = f", {len(values) - len(real)} none" if len(real) < len(values) else ""
     return f"{mean} ({', '.join(shown)}{missing})"
 
 
-def _adaptation_rows(label: str, runs: list[dict]) -> list[tuple[str, ...]]:
+def _seed_range(values: list, digits: int) -> str:
+    """``mean [lowest-highest]`` over the seeds (``, k none`` for the seeds without a value)."""
+    mean, real = _mean(values, digits)
+    missing = len(values) - len(real)
+    if len(real) <= 1:
+        return f"{mean} [{missing} none]" if missing else mean
+    tail = f", {missing} none" if missing else ""
+    return f"{mean} [{min(real):.{digits}f}-{max(real):.{digits}f}{tail}]"
+
+
+def _adaptation_rows(label: str, runs: list[dict]) -> list[Row]:
     def best10(r):
         return min(r["change_ratio_to_pd"][:10]) if r["change_ratio_to_pd"] else None
 
@@ -81,31 +98,29 @@ def _adaptation_rows(label: str, runs: list[dict]) -> list[tuple[str, ...]]:
             ("re-adaptation trials", lambda r: r["readaptation_trials"], 0),
             ("scratch / PD", scratch_ratio, 3), ("after-effect", lambda r: r["after_effect"], 2),
             ("washout trials", lambda r: r["washout_trials"], 0))
-    return [(label, name, _cell([fn(r) for r in runs], d)) for name, fn, d in cols]
+    return [(label, name, [fn(r) for r in runs], d) for name, fn, d in cols]
 
 
-def _generalize_rows(label: str, runs: list[dict]) -> list[tuple[str, ...]]:
+def _generalize_rows(label: str, runs: list[dict]) -> list[Row]:
     rows = []
     for i, ref in enumerate(runs[0]["references"]):
         tag = ref["reference"] + (" (trained)" if ref["trained"] else "")
         for key, name in (("ratio_pd_ff_to_pd", "PD + learner / PD"), ("ratio_ff_to_pd", "learner alone / PD")):
-            rows.append((label, f"{tag}: {name}", _cell([r["references"][i][key] for r in runs])))
+            rows.append((label, f"{tag}: {name}", [r["references"][i][key] for r in runs], 3))
     return rows
 
 
-def _disturbance_rows(label: str, runs: list[dict]) -> list[tuple[str, ...]]:
+def _disturbance_rows(label: str, runs: list[dict]) -> list[Row]:
     rows = []
     for i, ph in enumerate(runs[0]["phases"]):
         tag = f"{ph['phase']} ({ph['controller']}, {ph['kind']} {ph['torque_n_m']:g} N m)"
-        peak = [r["phases"][i]["peak_deviation_deg"] for r in runs]
-        rows.append((label, f"{tag}: peak deviation [deg]", _cell(peak)))
-        rec = [r["phases"][i]["recovery_s"] for r in runs]
-        rows.append((label, f"{tag}: recovery [s]", _cell(rec)))
+        for key, name in (("peak_deviation_deg", "peak deviation [deg]"), ("recovery_s", "recovery [s]")):
+            rows.append((label, f"{tag}: {name}", [r["phases"][i][key] for r in runs], 3))
     return rows
 
 
-def report_rows(collected: dict[str, list[dict]]) -> list[tuple[str, str, str]]:
-    """(label, quantity, 'mean (per seed)') rows for every label's runs."""
+def report_rows(collected: dict[str, list[dict]]) -> list[Row]:
+    """(label, quantity, per-seed values, digits) rows for every label's runs."""
     out = []
     for label, runs in collected.items():
         kind = runs[0]["kind"]
@@ -114,42 +129,29 @@ def report_rows(collected: dict[str, list[dict]]) -> list[tuple[str, str, str]]:
     return out
 
 
-def _range_cell(cell: str) -> str:
-    """``mean (v0, v1, ...)`` as ``mean [lo-hi]`` (the per-seed list shortened; ``, k none`` kept)."""
-    mean, _, rest = cell.partition(" (")
-    items = [v for v in rest.rstrip(")").split(", ") if v and not v.endswith("none")]
-    vals = [v for v in items if v != "-"]
-    tail = f", {len(items) - len(vals)} none" if len(vals) < len(items) else ""
-    if len(vals) <= 1:
-        return f"{mean} [{tail[2:]}]" if tail else mean
-    nums = sorted(float(v) for v in vals)
-    digits = len(vals[0].partition(".")[2])
-    return f"{mean} [{nums[0]:.{digits}f}-{nums[-1]:.{digits}f}{tail}]"
-
-
-def wide_rows(rows: list[tuple[str, str, str]]) -> tuple[tuple[str, ...], list[tuple[str, ...]]]:
-    """The long rows pivoted: (header, rows) with one column per learner."""
+def wide_rows(rows: list[Row]) -> tuple[tuple[str, ...], list[tuple[str, ...]]]:
+    """The rows pivoted: (header, rows) with one column per learner, cells ``mean [lowest-highest]``."""
     learners = list(dict.fromkeys(r[0] for r in rows))
     quantities = list(dict.fromkeys(r[1] for r in rows))
-    cells = {(r[0], r[1]): _range_cell(r[2]) for r in rows}
+    cells = {(lab, q): _seed_range(values, d) for lab, q, values, d in rows}
     table = [(q, *(cells.get((lab, q), "") for lab in learners)) for q in quantities]
     return ("quantity", *learners), table
 
 
-def format_rows(rows: list[tuple[str, str, str]], markdown: bool, wide: bool = False) -> str:
-    if wide:
-        head, body = wide_rows(rows)
-        if markdown:
-            lines = ["| " + " | ".join(head) + " |", "|" + " --- |" * len(head)]
-            return "\n".join(lines + ["| " + " | ".join(r) + " |" for r in body])
-        widths = [max(len(r[i]) for r in [head, *body]) for i in range(len(head))]
-        return "\n".join("  ".join(c.ljust(w) for c, w in zip(r, widths)) for r in [head, *body])
-    head = ("learner", "quantity", "mean (per seed)")
+def _table(head: tuple[str, ...], body: list[tuple[str, ...]], markdown: bool) -> str:
     if markdown:
-        lines = ["| " + " | ".join(head) + " |", "| --- | --- | --- |"]
-        return "\n".join(lines + ["| " + " | ".join(r) + " |" for r in rows])
-    widths = [max(len(r[i]) for r in [head, *rows]) for i in range(3)]
-    return "\n".join("  ".join(c.ljust(w) for c, w in zip(r, widths)) for r in [head, *rows])
+        lines = ["| " + " | ".join(head) + " |", "|" + " --- |" * len(head)]
+        return "\n".join(lines + ["| " + " | ".join(r) + " |" for r in body])
+    widths = [max(len(r[i]) for r in [head, *body]) for i in range(len(head))]
+    return "\n".join("  ".join(c.ljust(w) for c, w in zip(r, widths)) for r in [head, *body])
+
+
+def format_rows(rows: list[Row], markdown: bool, wide: bool = False) -> str:
+    """The long table (a row per learner and quantity, ``mean (per seed)``) or the wide one."""
+    if wide:
+        return _table(*wide_rows(rows), markdown)
+    body = [(lab, q, _per_seed(values, d)) for lab, q, values, d in rows]
+    return _table(("learner", "quantity", "mean (per seed)"), body, markdown)
 
 
 def main(argv: list[str] | None = None) -> int:
