@@ -18,7 +18,9 @@ One step, in ``Network.run``'s order (synchronous mode):
    when no GR cell gets more than two spiking inputs. Otherwise the product is the very same
    BLAS call ``torch.mm`` makes (MKL's ``sgemm_``, called from the kernel by its address,
    :mod:`cerebellum_snn.blas`, or ``torch.mm`` itself from Python where it is not found), on
-   64-byte-aligned operands as BindsNET's own temporaries are. The two one-to-one connections
+   64-byte-aligned operands as BindsNET's own temporaries are. GR->PK and MF->DCN built as
+   :class:`cerebellum_snn.synapses.EventSumConnection` (``connectivity.synaptic_sum``) are
+   summed in the kernel in every case, as that class defines the sum. The two one-to-one connections
    (IO->PK, PK->DCN, diagonal weights) are one term each and are added in the kernel:
    ``x_pk = (0 + gr_pk) + io_pk + noise_pk``, ``x_dcn = (0 + mf_dcn) + pk_dcn + noise_dcn``.
 2. The layers: MF and IO take the encoded spikes (``Input.forward``: ``s = x``); GR, PK, DCN do
@@ -64,10 +66,12 @@ import numpy as np
 import torch
 from bindsnet.learning import NoOp
 from bindsnet.network.nodes import LIFNodes
+from bindsnet.network.topology import Connection
 
 from cerebellum_snn.blas import SGEMM_CONSTS, sgemm_address, sgemm_row
 from cerebellum_snn.learning import CerebellarSTDP
 from cerebellum_snn.network import CerebellarNetwork
+from cerebellum_snn.synapses import EventSumConnection
 
 __all__ = ["FusedEngine", "network_kernel", "tensor_version"]
 
@@ -75,7 +79,7 @@ __all__ = ["FusedEngine", "network_kernel", "tensor_version"]
 # ---------------------------------------------------------------------------------- the kernel
 #: ``ints`` slots of the kernel
 (_N_GR, _N_PK, _N_DCN, _LEARN, _CLEAN, _HAS_PK_NOISE, _HAS_DCN_NOISE, _DO_LTP, _DO_LTD, _CHANGED,
- _N_MF, _DONE_MF_GR, _DONE_GR_PK, _DONE_MF_DCN, _MF_GR_TERMS) = range(15)
+ _N_MF, _DONE_MF_GR, _DONE_GR_PK, _DONE_MF_DCN, _MF_GR_TERMS, _EVENT_GR_PK, _EVENT_MF_DCN) = range(17)
 #: ``scal`` slots of the kernel (float32)
 _DT, _D_SLOW, _D_FAST, _NU0, _NEG_NU1, _LO, _HI = range(7)
 
@@ -88,6 +92,20 @@ def _rows_sum(src, w, out):
         if src[i] != 0.0:
             for j in range(out.shape[0]):
                 out[j] = out[j] + w[i, j]
+
+
+@numba.njit(cache=True)
+def _event_sum(src, w, out):
+    """``out = f32(sum of f64(w[i]) over the spiking rows i, ascending)``: the sum of
+    :class:`cerebellum_snn.synapses.EventSumConnection`, bit for bit (each output's terms are
+    added in ascending i in float64 and rounded once)."""
+    acc = np.zeros(out.shape[0], dtype=np.float64)
+    for i in range(src.shape[0]):
+        if src[i] != 0.0:
+            for j in range(out.shape[0]):
+                acc[j] += w[i, j]
+    for j in range(out.shape[0]):
+        out[j] = np.float32(acc[j])
 
 
 def order_free_terms(values: np.ndarray, most: int) -> int:
@@ -194,14 +212,20 @@ def network_kernel(mf_now, io_now, io_prev, pk_noise, dcn_noise, F, S, x_gr, x_p
     # any order, hence BLAS's; otherwise torch's own BLAS call, from here if ``blas``; if one is
     # left, return before any state changed: the caller does it with BLAS and calls again
     if not ints[_DONE_GR_PK]:
-        if _n_spiking(gr_f, 2) <= 2:
+        if ints[_EVENT_GR_PK]:  # EventSumConnection: defined in any case, no BLAS
+            _event_sum(gr_f, w, x_pk)
+            ints[_DONE_GR_PK] = 1
+        elif _n_spiking(gr_f, 2) <= 2:
             _rows_sum(gr_f, w, x_pk)
             ints[_DONE_GR_PK] = 1
         elif blas != 0:
             sgemm_row(blas, blas_dims, blas_consts, blas_flags, gr_f, w, x_pk)
             ints[_DONE_GR_PK] = 1
     if not ints[_DONE_MF_DCN]:
-        if _n_spiking(mf_f, 2) <= 2:
+        if ints[_EVENT_MF_DCN]:
+            _event_sum(mf_f, w_mf_dcn, x_dcn)
+            ints[_DONE_MF_DCN] = 1
+        elif _n_spiking(mf_f, 2) <= 2:
             _rows_sum(mf_f, w_mf_dcn, x_dcn)
             ints[_DONE_MF_DCN] = 1
         elif blas != 0:
@@ -334,6 +358,10 @@ def _unsupported(cn: CerebellarNetwork) -> list[str]:
             problems.append(f"layer {name} has lbound, traces or sum_input")
     for name in ("mf_gr", "gr_pk", "io_pk", "mf_dcn", "pk_dcn"):
         conn = getattr(cn, name)
+        allowed = (Connection, EventSumConnection) if name in ("gr_pk", "mf_dcn") else (Connection,)
+        if type(conn) not in allowed:
+            problems.append(f"connection {name} is {type(conn).__name__} (only "
+                            + " or ".join(c.__name__ for c in allowed) + ")")
         if conn.b is not None:
             problems.append(f"connection {name} has a bias")
         if name != "gr_pk":
@@ -444,7 +472,10 @@ class FusedEngine:
         )
         # (float32 of the float64 values, as torch casts a Python scalar for a float32 tensor;
         # the decays are already float32)
-        self._ints = np.zeros(15, dtype=np.int64)
+        self._ints = np.zeros(17, dtype=np.int64)
+        # GR->PK and MF->DCN by their own class: BindsNET's dense product or the event-driven sum
+        self._ints[_EVENT_GR_PK] = type(cn.gr_pk) is EventSumConnection
+        self._ints[_EVENT_MF_DCN] = type(cn.mf_dcn) is EventSumConnection
         self._ints[[_N_GR, _N_PK, _N_DCN]] = sizes
         self._ints[_DO_LTP] = bool(rule.nu0)
         self._ints[_DO_LTD] = bool(rule.nu1)
@@ -598,8 +629,8 @@ class FusedEngine:
         # a product whose source had more than two spikes: the same BLAS call as
         # Connection.compute now (float32 sums of three or more terms depend on their order);
         # the kernel does the others, or returns early asking for MF->GR's
-        gr_many = np.count_nonzero(self._gr_np) > 2
-        mf_many = np.count_nonzero(self._mf_np) > 2
+        gr_many = not ints[_EVENT_GR_PK] and np.count_nonzero(self._gr_np) > 2
+        mf_many = not ints[_EVENT_MF_DCN] and np.count_nonzero(self._mf_np) > 2
         ints[_DONE_MF_GR] = 0
         ints[_DONE_GR_PK] = gr_many
         ints[_DONE_MF_DCN] = mf_many

@@ -36,6 +36,9 @@ Connections (``Network.connections`` keys; weights are voltage jumps per spike, 
 - ``("io", "pk")`` excitatory, one-to-one (one climbing fibre per Purkinje cell); the IO layer is
   also the rule's ``teacher``.
 - ``("mf", "dcn")`` excitatory, all-to-all (the DCN's tonic drive, Abadia et al. 2021).
+- GR->PK and MF->DCN are BindsNET ``Connection``s (a dense float32 product) or, by
+  ``connectivity.synaptic_sum``, :class:`cerebellum_snn.synapses.EventSumConnection` (the
+  event-driven sum of the spiking rows; by default for a layer of more than one granule grid).
 - ``("pk", "dcn")`` inhibitory, one-to-one (agonist PK -> agonist DCN, antagonist -> antagonist).
 
 BindsNET's ``Network.run`` is synchronous: every connection carries the spikes of the previous
@@ -55,6 +58,7 @@ from bindsnet.network.topology import Connection
 from cerebellum_snn.learning import CerebellarSTDP
 from cerebellum_snn.params import CerebellumParams, LIFParams
 from cerebellum_snn.scaling import copy_pairs, grid_copies, mf_copies
+from cerebellum_snn.synapses import EventSumConnection
 
 __all__ = ["CerebellarNetwork", "build_network", "LAYER_NAMES", "partition_map"]
 
@@ -190,7 +194,9 @@ def build_network(params: CerebellumParams, dt_ms: float, generator: torch.Gener
     w0 = (lp.w_init * (1.0 + lp.w_init_jitter * jitter)).to(torch.float32)
     eye = torch.eye(sizes.pk, dtype=torch.float32)
     mf_gr = Connection(source=mf, target=gr, w=_mf_gr_weights(params))
-    gr_pk = Connection(
+    # GR->PK and MF->DCN: BindsNET's dense product, or the event-driven sum (connectivity.synaptic_sum)
+    summing = EventSumConnection if con.event_sums(grid_copies(sizes, params.encoding)) else Connection
+    gr_pk = summing(
         source=gr,
         target=pk,
         w=w0,
@@ -202,7 +208,7 @@ def build_network(params: CerebellumParams, dt_ms: float, generator: torch.Gener
         tau_kernel=lp.tau_kernel_ms,
     )
     io_pk = Connection(source=io, target=pk, w=con.io_pk_mv * eye)
-    mf_dcn = Connection(source=mf, target=dcn, w=torch.full((sizes.mf, sizes.dcn), con.mf_dcn_mv))
+    mf_dcn = summing(source=mf, target=dcn, w=torch.full((sizes.mf, sizes.dcn), con.mf_dcn_mv))
     pk_dcn = Connection(source=pk, target=dcn, w=-con.pk_dcn_inhibition_mv * eye)
     for (src, tgt), conn in (
         (("mf", "gr"), mf_gr),

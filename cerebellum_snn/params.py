@@ -365,12 +365,26 @@ class ConnectivityParams:
     io_pk_mv: float = 2.0  #: IO -> PK, one-to-one climbing fibre (the complex spike) [mV]
     mf_dcn_mv: float = 0.6  #: MF -> DCN, all-to-all [mV]
     pk_dcn_inhibition_mv: float = 15.0  #: PK -> DCN, one-to-one, applied as -value [mV]
+    #: how GR->PK and MF->DCN sum their spiking inputs: ``"dense"``, BindsNET's ``Connection``
+    #: (``s.float() @ w``, a float32 BLAS product in BLAS's order); ``"event"``,
+    #: :class:`cerebellum_snn.synapses.EventSumConnection` (the float64 sum of the spiking rows in
+    #: index order, rounded once: O(spikes), not O(weights), and the same for any thread count);
+    #: ``"auto"``, event for a layer the scaling rule built of more than one granule grid
+    #: (``sizes.gr`` above the grid's cells), dense otherwise (the main job's arithmetic, unchanged)
+    synaptic_sum: typing.Literal["auto", "dense", "event"] = "auto"
 
     def __post_init__(self) -> None:
         problems: Problems = []
         _check_positive(problems, self, ("mf_gr_mv", "mf_dcn_mv", "pk_dcn_inhibition_mv"), "mV")
         _check_non_negative(problems, self, ("io_pk_mv",), "mV")
+        if self.synaptic_sum not in ("auto", "dense", "event"):
+            problems.append(("synaptic_sum", f"must be 'auto', 'dense' or 'event', got {self.synaptic_sum!r}"))
         _raise_if(problems)
+
+    def event_sums(self, n_copies: int) -> bool:
+        """Whether GR->PK and MF->DCN are :class:`~cerebellum_snn.synapses.EventSumConnection`
+        in a network of ``n_copies`` granule grids (``synaptic_sum``; ``"auto"``: more than one)."""
+        return self.synaptic_sum == "event" or (self.synaptic_sum == "auto" and n_copies > 1)
 
 
 @dataclasses.dataclass(frozen=True)

@@ -172,15 +172,19 @@ def test_engine_is_a_runtime_choice_not_a_model_parameter():
 @pytest.mark.parametrize(
     "sizes",
     [None, {"mf": 400, "gr": 10000, "grid": (100, 100)}, {"mf": 160, "gr": 1000, "grid": (25, 40)},
-     {"mf": 80, "gr": 900, "grid": (10, 10)}, {"mf": 80, "gr": 900, "grid": (10, 10), "measured_weight": 1.0}],
-    ids=["default", "gr10000", "gr1000", "replicate900", "replicate900_measured"],
+     {"mf": 80, "gr": 900, "grid": (10, 10)}, {"mf": 80, "gr": 900, "grid": (10, 10), "measured_weight": 1.0},
+     {"mf": 80, "gr": 900, "grid": (10, 10), "synaptic_sum": "dense"},
+     {"mf": 80, "gr": 100, "grid": (10, 10), "synaptic_sum": "event"}],
+    ids=["default", "gr10000", "gr1000", "replicate900", "replicate900_measured", "replicate900_dense",
+         "default_event"],
 )
 def test_every_product_path_matches_network_run(sizes):
     """Random input spikes from sparse to dense, so the kernel's sparse sums (at most two terms;
     for the replicated layer's equal MF->GR weights up to :func:`order_free_terms`, 4 inputs per
     cell, 8 with the measured state), its early return for MF->GR and the BLAS products before it
-    are all taken; state and weights equal to Network.run's after every step."""
-    from cerebellum_snn.params import EncodingParams, SizeParams
+    are all taken, and the event-driven sums of GR->PK and MF->DCN (the replicated layers by
+    default, the 100-cell one by choice); state and weights equal to Network.run's after every step."""
+    from cerebellum_snn.params import ConnectivityParams, EncodingParams, SizeParams
 
     p = CerebellumParams()
     if sizes is not None:
@@ -189,11 +193,16 @@ def test_every_product_path_matches_network_run(sizes):
             sizes=SizeParams(mf=sizes["mf"], gr=sizes["gr"]),
             encoding=dataclasses.replace(EncodingParams(), gr_grid=sizes["grid"],
                                          measured_weight=sizes.get("measured_weight", 0.0)),
+            connectivity=ConnectivityParams(synaptic_sum=sizes.get("synaptic_sum", "auto")),
         )
     a = build_network(p, 1.0, torch.Generator().manual_seed(3))
     b = build_network(p, 1.0, torch.Generator().manual_seed(3))
     for cn in (a, b):
         cn.rule.ensure_state()
+    replicated = sizes is not None and sizes["gr"] > sizes["grid"][0] * sizes["grid"][1]
+    event = p.connectivity.synaptic_sum == "event" or (replicated and p.connectivity.synaptic_sum == "auto")
+    assert (type(a.gr_pk).__name__, type(a.mf_dcn).__name__) == (("EventSumConnection",) * 2 if event
+                                                                 else ("Connection",) * 2)
     step_network_run, step_fused = make_engine("network_run", a).step, make_engine("fused", b).step
     rng = np.random.default_rng(0)
     n_mf, n_pk = p.sizes.mf, p.sizes.pk
