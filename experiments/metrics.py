@@ -7,6 +7,10 @@ desired one's and its phase lag [ms]: both series are fitted by least squares wi
 ``atan2(b, a)``, and the lag ``(phase_desired - phase_measured) / (2 pi f)`` wrapped to half a period
 (> 0: the arm is late).
 
+Every trial also gets ``high_band_rmse_deg``, the RMS of its error above :data:`HIGH_BAND_HZ`
+(3 Hz): the part of the error no command that is a smooth function of the reference removes, such
+as the PD loop's limit cycle on a loaded arm.
+
 For a disturbed trial (an external torque from ``start_s`` on, :class:`plant.Disturbance`), the
 deviation ``d(t)`` is the measured angle minus that of the same controller's undisturbed twin
 trial (same learner state and random streams, :mod:`experiments.experiment`), so it is the
@@ -22,8 +26,6 @@ learning off that uses it; null where no such phase ran.
 from __future__ import annotations
 
 import numpy as np
-
-from .config import Phase
 
 TRIAL_METRICS = ("rmse_deg", "mae_deg", "max_abs_error_deg")
 _SUMMARY_KEYS = {"pd": "pd_rmse_deg", "pd+ff": "pd_ff_rmse_deg", "ff": "ff_rmse_deg"}
@@ -54,6 +56,28 @@ def fundamental_metrics(time_s: np.ndarray, desired_deg: np.ndarray, measured_de
     return {"phase_lag_ms": float(lag * 1e3), "amplitude_ratio": float(np.hypot(a_m, b_m) / amp_d) if amp_d else None}
 
 
+#: [Hz] the error above this is ``high_band_rmse_deg``: on the shipped references (0.25-1 Hz) the
+#: band no command that is a smooth function of the desired state reaches, and where the PD loop's
+#: limit cycles lie (7-16 Hz with payloads; docs/protocols.md, "Payload adaptation")
+HIGH_BAND_HZ = 3.0
+
+
+def high_band_rmse(time_s: np.ndarray, desired_deg: np.ndarray, measured_deg: np.ndarray,
+                   cutoff_hz: float = HIGH_BAND_HZ) -> float:
+    """RMS [deg] of the trial's error at frequencies above ``cutoff_hz`` (its one-sided spectrum over
+    the whole trial; with the RMS at and below the cut-off it makes up ``rmse_deg`` in quadrature)."""
+    e = np.asarray(desired_deg, dtype=np.float64) - np.asarray(measured_deg, dtype=np.float64)
+    n = e.size
+    if n < 2:
+        return 0.0
+    dt = float(time_s[1] - time_s[0])
+    spectrum = np.fft.rfft(e)
+    power = np.abs(spectrum) ** 2 / n**2  # per bin; a bin but 0 and n/2 stands for its mirror too
+    power[1:(n + 1) // 2] *= 2.0
+    high = np.fft.rfftfreq(n, dt) > cutoff_hz
+    return float(np.sqrt(power[high].sum()))
+
+
 RECOVERY_BAND_DEG = 0.5  #: [deg] "back": the deviation from the undisturbed trial within this
 
 
@@ -76,8 +100,10 @@ def disturbance_metrics(time_s: np.ndarray, measured_deg: np.ndarray, undisturbe
     return {"peak_deviation_deg": float(d.max()), "recovery_s": recovery}
 
 
-def summarize(phases: tuple[Phase, ...], results: dict[str, dict]) -> dict[str, float | None]:
-    """DESIGN.md's ``summary`` block from the per-phase metrics in ``results`` (finished ones)."""
+def summarize(phases: tuple, results: dict[str, dict]) -> dict[str, float | None]:
+    """DESIGN.md's ``summary`` block from the per-phase metrics in ``results`` (finished ones);
+    ``phases``: the config's :class:`~experiments.config.Phase` tuple (this module imports no
+    sibling, so that :mod:`experiments.protocols` may import it)."""
     out: dict[str, float | None] = {key: None for key in _SUMMARY_KEYS.values()}
     for phase in phases:
         got = results.get(phase.name)

@@ -35,6 +35,8 @@ from typing import Literal
 
 from plant.errors import ParameterError
 
+from .metrics import HIGH_BAND_HZ
+
 __all__ = ["Protocol", "protocol_problems", "protocol_summary", "protocol_lines", "describe_reference"]
 
 ROLES = ("before", "change", "after", "scratch")
@@ -121,6 +123,16 @@ def _pd_on(cfg, metrics: dict, phase) -> float | None:
     return None
 
 
+def _pd_high_band_on(cfg, metrics: dict, phase) -> float | None:
+    """PD alone's last ``high_band_rmse_deg`` on ``phase``'s world, as :func:`_pd_on` finds it."""
+    world = (cfg.trajectory_of(phase), cfg.plant_of(phase))
+    for ph in cfg.phases:
+        if ph.controller == "pd" and (cfg.trajectory_of(ph), cfg.plant_of(ph)) == world:
+            values = metrics["phases"].get(ph.name, {}).get("high_band_rmse_deg")
+            return values[-1] if values else None
+    return None
+
+
 def _adaptation(cfg, metrics: dict) -> dict:
     proto = cfg.protocol
     phases = {ph.name: ph for ph in cfg.phases}
@@ -129,11 +141,15 @@ def _adaptation(cfg, metrics: dict) -> dict:
     pre = _last(metrics, proto.before)
     scratch = _last(metrics, proto.scratch)
     pd_change = _pd_on(cfg, metrics, phases[proto.change])
+    pd_change_high = _pd_high_band_on(cfg, metrics, phases[proto.change])
     ratios = [v / pd_change for v in change] if pd_change else []
     return {
         "kind": "adaptation",
         "pd_before_rmse_deg": _pd_on(cfg, metrics, phases[proto.before]),
         "pd_change_rmse_deg": pd_change,
+        # PD alone's error above HIGH_BAND_HZ on the changed world over its RMSE: about where a learner
+        # whose command is a smooth function of the reference stops (e.g. the PD loop's limit cycle)
+        "pd_change_high_band_ratio": pd_change_high / pd_change if (pd_change and pd_change_high is not None) else None,
         "pre_change_rmse_deg": pre,
         "scratch_rmse_deg": scratch,
         "scratch_trials": len(metrics["phases"].get(proto.scratch, {}).get("rmse_deg", [])),
@@ -210,6 +226,8 @@ def protocol_lines(summary: dict | None) -> list[str]:
             f"  pre-change RMSE {_f(s['pre_change_rmse_deg'])} deg; from scratch on the changed world after "
             f"{s['scratch_trials']} trials {_f(s['scratch_rmse_deg'])} deg",
             "  changed world, ratio to PD per trial: " + " ".join(_f(r, ".2f") for r in s["change_ratio_to_pd"]),
+            f"  PD alone's error above {HIGH_BAND_HZ:g} Hz on the changed world: {_f(s['pd_change_high_band_ratio'])} "
+            "of its RMSE (about where a command smooth in the reference stops)",
             f"  re-adaptation trials (<= {s['band']:g}x scratch): {_f(s['readaptation_trials'], 'd')}; "
             f"trials to <= {s['target_ratio']:g} of PD: {_f(s['trials_to_target_ratio'], 'd')}",
             f"  after-effect (first trial back / pre-change): {_f(s['after_effect'], '.2f')}; washout trials "

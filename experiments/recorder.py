@@ -29,7 +29,7 @@ import numpy as np
 from .config import Config
 from .configfile import dump_config
 from .loop import TrialFailed, TrialResult
-from .metrics import TRIAL_METRICS, disturbance_metrics, fundamental_metrics, summarize, trial_metrics
+from .metrics import TRIAL_METRICS, disturbance_metrics, fundamental_metrics, high_band_rmse, summarize, trial_metrics
 from .protocols import protocol_summary
 from .rundir import INITIAL_KEY, LAST_TRIAL_KEY, RunDir, RunDirError
 
@@ -152,6 +152,7 @@ class Recorder:
         m = trial_metrics(s["desired_deg"], s["measured_deg"])
         for key in TRIAL_METRICS:
             pm[key].append(m[key])
+        pm.setdefault("high_band_rmse_deg", []).append(high_band_rmse(s["time_s"], s["desired_deg"], s["measured_deg"]))
         traj = cfg.trajectory_of(phase, trial)
         f = traj.fundamental_hz
         if f is not None:  # a periodic reference: lag and amplitude at its fundamental

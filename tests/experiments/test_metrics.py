@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from experiments.config import Phase
-from experiments.metrics import summarize, trial_metrics
+from experiments.metrics import high_band_rmse, summarize, trial_metrics
 
 
 def test_trial_metrics_of_a_hand_made_error_series():
@@ -125,3 +125,18 @@ def test_the_lag_is_wrapped_to_half_a_period():
     desired = np.sin(2 * np.pi * t)
     measured = np.sin(2 * np.pi * (t - 0.9))  # 900 ms late at 1 Hz is 100 ms early
     assert fundamental_metrics(t, desired, measured, 1.0)["phase_lag_ms"] == pytest.approx(-100.0, abs=1e-6)
+
+
+def test_high_band_rmse_of_two_sines_is_the_upper_ones_amplitude_over_root_2():
+    """An error of 2 sin(2 pi 0.5 t) + 0.3 sin(2 pi 11 t) + 0.1 (4 s, 1 ms): above 3 Hz only the
+    11 Hz sine, RMS 0.3 / sqrt(2); with the cut-off above 11 Hz nothing; at 0.25 Hz all but the mean."""
+    t = np.arange(4000) * 1e-3
+    e = 2.0 * np.sin(2 * np.pi * 0.5 * t) + 0.3 * np.sin(2 * np.pi * 11.0 * t + 0.4) + 0.1
+    desired, measured = e.astype(np.float32), np.zeros(4000, dtype=np.float32)
+    assert high_band_rmse(t, desired, measured) == pytest.approx(0.3 / math.sqrt(2), rel=1e-5)
+    assert high_band_rmse(t, desired, measured, cutoff_hz=12.0) == pytest.approx(0.0, abs=1e-6)
+    both = math.sqrt((2.0**2 + 0.3**2) / 2)
+    assert high_band_rmse(t, desired, measured, cutoff_hz=0.25) == pytest.approx(both, rel=1e-5)
+    # a 500 Hz (Nyquist) alternation: its one bin is not doubled
+    alt = np.where(np.arange(4000) % 2 == 0, 1.0, -1.0)
+    assert high_band_rmse(t, alt, np.zeros(4000)) == pytest.approx(1.0)

@@ -168,6 +168,10 @@ phases:
     assert s["after_effect"] == pytest.approx(2.0)  # 0.4 / 0.2
     assert s["washout_trials"] == 3  # first <= 0.24
     assert s["scratch_trials"] == 2
+    assert s["pd_change_high_band_ratio"] is None  # no high-band figure in these metrics
+    m["phases"]["pd_loaded"]["high_band_rmse_deg"] = [0.7]
+    m["phases"]["pd_nominal"]["high_band_rmse_deg"] = [0.1]
+    assert protocol_summary(cfg, m)["pd_change_high_band_ratio"] == pytest.approx(0.35)  # the loaded PD's
 
 
 def test_generalize_summary_pairs_each_reference_with_pd_on_it(tmp_path):
