@@ -177,6 +177,10 @@ class Config:
     #: mean over the period, applied over the next one (Zhang et al.'s code: 100 ms); None: every
     #: tick (:class:`experiments.feedforward.SampleAndHold`)
     feedforward_period_ms: float | None = None
+    #: [ms] preview: the feed-forward learner's desired state at time t is the reference's at
+    #: t + this (a feed-forward controller knows the reference ahead; past the trial's end the
+    #: reference's formula runs on). The PD, the teaching signal and the errors stay at t. 0: none
+    feedforward_preview_ms: float = 0.0
     cerebellum: CerebellumParams = field(default_factory=CerebellumParams)
     adaptive_filter: AdaptiveFilterParams = field(default_factory=AdaptiveFilterParams)
     ilc: ILCParams = field(default_factory=ILCParams)
@@ -307,6 +311,8 @@ class Config:
                                        and _is_whole(period / self.dt_ms)):
             p.append(("feedforward_period_ms", f"must be a whole number of dt_ms = {self.dt_ms} ms ticks (or null: "
                                                f"every tick), got {period}"))
+        if not self.feedforward_preview_ms >= 0.0:
+            p.append(("feedforward_preview_ms", f"must be >= 0 ms (0: no preview), got {self.feedforward_preview_ms}"))
         if self.feedforward != "snn" and self.cerebellum.init_weights is not None:
             p.append(("cerebellum.init_weights", f"is the SNN's starting weights; feedforward is {self.feedforward!r}"))
         return p

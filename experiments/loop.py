@@ -3,18 +3,22 @@
 At tick k (time t = k * dt into the trial)::
 
     q_d, qdot_d = trajectory.desired(t)               desired state
+    q_p, qdot_p = trajectory.desired(t + P)           the learner's desired state (preview)
     q, qdot     = arm state at the start of the tick  measured state
     u_pd        = PD(q_d, q)                          (computed every tick; applied in pd, pd+ff)
     e_teach     = teaching signal (dimensionless)     (when the learner runs)
-    u_ff        = learner.step((q_d, qdot_d), (q, qdot), e_teach, u_pd)   (modes pd+ff, ff)
+    u_ff        = learner.step((q_p, qdot_p), (q, qdot), e_teach, u_pd)   (modes pd+ff, ff)
     arm.tick(u_fb + u_ff, tau_ext(t))                 valves, chambers, muscles, joint
 
-with u_fb = u_pd in modes pd and pd+ff and 0 in ff, and tau_ext the phase's disturbance
-(:class:`plant.Disturbance`, an external joint torque; 0 for none). The tracking error of tick k is
-q_d(t) - q(t). The learner is any feed-forward learner of :mod:`experiments.feedforward`; the loop
-calls ``start_trial`` before the first tick and ``end_trial`` after the last one of a finished
-trial, and never asks which learner it has. Sensorimotor delays live in the learner (ring
-buffers), never in the plant.
+with u_fb = u_pd in modes pd and pd+ff and 0 in ff, tau_ext the phase's disturbance
+(:class:`plant.Disturbance`, an external joint torque; 0 for none) and P the preview
+``feedforward_preview_ms`` (0 by default: q_p = q_d): a feed-forward controller may know the
+reference ahead; near a trial's end it sees the reference's formula run on past it. The
+tracking error of tick k is q_d(t) - q(t), and so are the PD's and the teaching signal's errors.
+The learner is any feed-forward learner of :mod:`experiments.feedforward`; the loop calls
+``start_trial`` before the first tick and ``end_trial`` after the last one of a finished trial,
+and never asks which learner it has. Sensorimotor delays live in the learner (ring buffers),
+never in the plant.
 """
 
 from __future__ import annotations
@@ -115,10 +119,11 @@ class TrialTrace:
 
 
 @functools.lru_cache(maxsize=16)
-def reference(traj: Trajectory, steps: int, dt_s: float) -> tuple[list, list]:
-    """``traj.desired(k * dt_s)`` for every tick ``k`` of a trial, as two lists (angle [rad],
-    velocity [rad/s]): the same calls the loop made per tick, made once per trajectory."""
-    values = [traj.desired(k * dt_s) for k in range(steps)]
+def reference(traj: Trajectory, steps: int, dt_s: float, lead_s: float = 0.0) -> tuple[list, list]:
+    """``traj.desired(k * dt_s + lead_s)`` for every tick ``k`` of a trial, as two lists (angle
+    [rad], velocity [rad/s]): the same calls the loop made per tick, made once per trajectory.
+    ``lead_s`` [s]: the learner's preview (0: the reference at the tick's own time)."""
+    values = [traj.desired(k * dt_s + lead_s) if lead_s else traj.desired(k * dt_s) for k in range(steps)]
     return [v[0] for v in values], [v[1] for v in values]
 
 
@@ -172,6 +177,8 @@ def run_trial(cfg: Config, phase: Phase, arm, pd, learner, trial: int = 0, *,
         learner.start_trial(steps)
 
     ref_q, ref_v = ref = reference(traj, steps, dt_s)
+    lead_s = cfg.feedforward_preview_ms * 1e-3
+    ff_q, ff_v = reference(traj, steps, dt_s, lead_s) if lead_s else ref  # what the learner is told
     trace = TrialTrace(steps, dt_s, ref, cfg.plant_of(phase).chamber.atmospheric_pressure_pa)
     raster_steps = min(steps, round(cfg.recording.raster_window_s / dt_s)) if use_ff else 0
     raster = {}
@@ -210,7 +217,7 @@ def run_trial(cfg: Config, phase: Phase, arm, pd, learner, trial: int = 0, *,
                 else:
                     e_teach = u_pd / pd_scale
                 try:
-                    u_ff = ff_step((qd, qd_dot), (q, qdot), e_teach, u_pd)
+                    u_ff = ff_step((ff_q[k], ff_v[k]), (q, qdot), e_teach, u_pd)
                 except ValueError as err:  # non-finite input to the learner
                     raise _NonFinite(str(err)) from None
                 if not isfinite(u_ff):

@@ -217,6 +217,20 @@ def test_a_bad_phase_block_names_the_dotted_key(tmp_path, phase, key):
     assert any(k == key for _, k, _ in err.value.problems), err.value.problems
 
 
+@pytest.mark.parametrize("value", ["-1.0", ".nan", "ahead"])
+def test_feedforward_preview_is_validated_naming_the_key(tmp_path, value):
+    lines = _problems(tmp_path, "name: x\n", [f"feedforward_preview_ms={value}"])
+    assert any("feedforward_preview_ms" in line for line in lines), lines
+    assert Config().feedforward_preview_ms == 0.0
+    assert load_config(REPO / "configs" / "ff_pd.yaml", ["feedforward_preview_ms=100"]).feedforward_preview_ms == 100.0
+
+
+def test_feedforward_preview_is_the_same_in_every_phase(tmp_path):
+    with pytest.raises(ConfigError) as err:
+        load_config(_phased(tmp_path, "{name: x, controller: pd+ff, feedforward_preview_ms: 50.0}"))
+    assert any(k == "phases.1.feedforward_preview_ms" for _, k, _ in err.value.problems), err.value.problems
+
+
 def test_ilc_refuses_phases_of_different_lengths(tmp_path):
     path = _phased(tmp_path, "{name: x, controller: pd+ff, learning: true, trajectory: {duration_s: 3.0}}",
                    top="feedforward: ilc\n")

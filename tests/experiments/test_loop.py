@@ -159,6 +159,44 @@ def test_the_plant_gets_u_fb_plus_u_ff_in_pd_ff_u_ff_alone_in_ff_and_u_fb_alone_
     assert np.abs(applied).max() > 1e4  # the commands are not trivially zero
 
 
+# ------------------------------------------------------------------------ preview
+
+
+@pytest.mark.parametrize("trajectory", [
+    [],  # the main sine
+    ["trajectory.phase_deg=-90", "trajectory.offset_deg=5"],
+    ["trajectory.kind=sum_of_sines", "trajectory.amplitudes_deg=[12,6]", "trajectory.frequencies_hz=[0.25,0.75]",
+     "trajectory.phases_deg=[0,90]"],
+    ["trajectory.kind=smooth_random", "trajectory.amplitude_deg=18", "trajectory.frequency_hz=5",
+     "trajectory.random_seed=1"],
+    ["trajectory.kind=step"],
+])
+def test_the_learner_sees_the_reference_preview_ms_ahead_and_nothing_else_moves(trajectory):
+    base = ["trajectory.duration_s=0.5"] + trajectory
+    runs = {}
+    for preview_ms in (0.0, 137.0):
+        cfg = load_config(REPO / "configs" / "ff_pd.yaml", base + [f"feedforward_preview_ms={preview_ms}"])
+        arm = RecordingArm(PamArm(cfg.plant, dt_s=cfg.dt_s))
+        pd = RecordingPD(PDController(cfg.pd, dt_s=cfg.dt_s))
+        learner = StubLearner()  # its command does not depend on what it is told: the plant runs the same
+        series = run_trial(cfg, Phase("p", "pd+ff", False, 1), arm, pd, learner).series
+        traj, steps = cfg.trajectory, cfg.steps_per_trial
+        # the trajectory's own formula at t + P, for every tick, past the trial's end (0.5 s) too
+        lead_s = preview_ms * 1e-3
+        told = [c[0] for c in learner.calls]
+        assert told == [traj.desired(k * cfg.dt_s + lead_s) for k in range(steps)]
+        runs[preview_ms] = (told, series, pd.commands, [c[1:4] for c in learner.calls])
+    (told0, series0, pd0, rest0), (told1, series1, pd1, rest1) = runs[0.0], runs[137.0]
+    assert told0 == [cfg.trajectory.desired(k * cfg.dt_s) for k in range(steps)]  # P = 0: the reference at t
+    if "trajectory.kind=step" not in trajectory:
+        assert told1 != told0  # the preview is not a no-op
+    # the PD, the teaching signal, the measured state, desired_deg and the errors stay at t
+    assert pd1 == pd0 and rest1 == rest0
+    assert all(np.array_equal(series0[name], series1[name]) for name in series0)
+    expected_deg = np.array([cfg.trajectory.desired(k * cfg.dt_s)[0] for k in range(steps)]) * 180.0 / math.pi
+    np.testing.assert_allclose(series1["desired_deg"], expected_deg.astype(np.float32), rtol=0, atol=0)
+
+
 # ------------------------------------------------------------------------ engines in the closed loop
 
 
