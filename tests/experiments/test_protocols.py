@@ -243,6 +243,11 @@ def test_protocol_configs_use_the_main_jobs_model(path):
     main = to_plain(load_config(REPO / "configs" / "ff_pd.yaml"))
     cfg = load_config(path)
     other = to_plain(cfg)
+    if path.stem == "payload_stable_pd":  # the payload protocol on a PD loop without its limit cycle:
+        # the one change is a lower kp, and the phases are payload.yaml's
+        assert other["pd"]["kp"] < main["pd"]["kp"]
+        other["pd"]["kp"] = main["pd"]["kp"]
+        assert other["phases"] == to_plain(load_config(REPO / "configs" / "protocols" / "payload.yaml"))["phases"]
     for key in ("dt_ms", "trajectory", "plant", "pd", "teaching", "cerebellum", "adaptive_filter", "ilc", "runtime"):
         assert main[key] == other[key], key
     assert cfg.protocol.kind != "none"
