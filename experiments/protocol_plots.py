@@ -5,7 +5,9 @@
   world dotted;
 - generalize: per reference, PD + learner and the learner alone over PD alone on it;
 - disturbance: per disturbed phase, the angle's deviation from its undisturbed twin over time,
-  the recovery band and the torque's interval shaded.
+  the recovery band and the torque's interval shaded;
+- alternation: RMSE per trial across the blocks in order, coloured by world, PD alone on each
+  dashed, a line at every switch.
 """
 
 from __future__ import annotations
@@ -52,6 +54,32 @@ def _adaptation(cfg, metrics: dict, ax) -> None:
                  f"{s['washout_trials']} trials", fontsize=9)
 
 
+def _alternation(metrics: dict, ax) -> None:
+    s = metrics["protocol"]
+    worlds: dict[str, str] = {}  # world label -> colour, in first-seen order
+    x0 = 0
+    for block in s["blocks"]:
+        curve = metrics["phases"].get(block["phase"], {}).get("rmse_deg", [])
+        if not curve:
+            continue
+        first_on_world = block["world"] not in worlds
+        color = worlds.setdefault(block["world"], f"C{len(worlds)}")
+        xs = np.arange(x0 + 1, x0 + len(curve) + 1)
+        ax.plot(xs, curve, "o-", ms=3, color=color, label=block["world"] if first_on_world else None)
+        if block["pd_rmse_deg"] is not None:
+            ax.hlines(block["pd_rmse_deg"], xs[0] - 0.5, xs[-1] + 0.5, colors=color, linestyles="--", lw=1,
+                      label=f"PD alone ({block['world']})" if first_on_world else None)
+        if x0:
+            ax.axvline(x0 + 0.5, color="k", lw=0.8)
+        x0 += len(curve)
+    ax.set_yscale("log")
+    ax.set_xlabel("trial (blocks in order)")
+    ax.set_ylabel("RMSE [deg]")
+    cost = s["mean_switch_cost"]
+    ax.set_title(f"alternation: mean switch cost {'-' if cost is None else round(cost, 2)} (first trial back on a "
+                 "world over its level before)", fontsize=9)
+
+
 def _generalize(metrics: dict, ax) -> None:
     rows = metrics["protocol"]["references"]
     x = np.arange(len(rows))
@@ -93,6 +121,8 @@ def protocol_figure(cfg, metrics: dict, traces: dict, path: Path) -> bool:
         _adaptation(cfg, metrics, ax)
     elif kind == "generalize":
         _generalize(metrics, ax)
+    elif kind == "alternation":
+        _alternation(metrics, ax)
     else:
         _disturbance(metrics, traces, ax)
     ax.grid(alpha=0.3)

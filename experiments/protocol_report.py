@@ -12,7 +12,9 @@ prints, per value of ``--by`` (a dotted key of the resolved config):
   from scratch, the after-effect and the washout trials;
 - generalize: per reference, PD + learner / PD and the learner alone / PD;
 - disturbance: per disturbed phase, the peak deviation [deg] and the recovery time [s]
-  ("not back": still outside the band at the trial's end).
+  ("not back": still outside the band at the trial's end);
+- alternation: per block, its first and last trial over PD alone on its world, the switch cost and
+  the recovery trials, and the mean switch cost.
 
 ``--wide``: one row per quantity and one column per learner, each cell the mean over the seeds
 and, in brackets, the lowest and highest seed's value.
@@ -110,6 +112,17 @@ def _generalize_rows(label: str, runs: list[dict]) -> list[Row]:
     return rows
 
 
+def _alternation_rows(label: str, runs: list[dict]) -> list[Row]:
+    rows = []
+    for i, block in enumerate(runs[0]["blocks"]):
+        tag = f"{block['phase']} ({block['world']})"
+        for key, name, digits in (("first_ratio_to_pd", "first / PD", 3), ("last_ratio_to_pd", "last / PD", 3),
+                                  ("switch_cost", "switch cost", 2), ("recovery_trials", "recovery trials", 0)):
+            rows.append((label, f"{tag}: {name}", [r["blocks"][i][key] for r in runs], digits))
+    rows.append((label, "mean switch cost", [r["mean_switch_cost"] for r in runs], 2))
+    return rows
+
+
 def _disturbance_rows(label: str, runs: list[dict]) -> list[Row]:
     rows = []
     for i, ph in enumerate(runs[0]["phases"]):
@@ -124,7 +137,8 @@ def report_rows(collected: dict[str, list[dict]]) -> list[Row]:
     out = []
     for label, runs in collected.items():
         kind = runs[0]["kind"]
-        fn = {"adaptation": _adaptation_rows, "generalize": _generalize_rows, "disturbance": _disturbance_rows}[kind]
+        fn = {"adaptation": _adaptation_rows, "generalize": _generalize_rows, "disturbance": _disturbance_rows,
+              "alternation": _alternation_rows}[kind]
         out += fn(f"{label} (seeds {', '.join(str(r['seed']) for r in runs)})", runs)
     return out
 

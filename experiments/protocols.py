@@ -26,6 +26,14 @@ two ratios to PD on that same reference; ``trained`` marks a reference a learnin
 ``disturbance``: for every disturbed phase, its controller, the torque, the peak deviation from
 the undisturbed twin and the recovery time (:func:`experiments.metrics.disturbance_metrics`) of
 its last trial.
+
+``alternation`` (``configs/protocols/context_switch.yaml``; Luque et al. 2011, Int. J. Neural
+Syst. 21:385, switched the payload every 15 trials): the phases named by ``blocks``, in order,
+each a block of trials on its own world with the learner carried over. Per block: PD alone on
+its world, the first and last trial's RMSE over it, and, for a block whose world an earlier block
+ran on, the ``switch_cost`` (its first trial's RMSE over the last one of the latest block on the
+same world: what the blocks in between cost) and ``recovery_trials`` (the first trial at or below
+``band`` times that level).
 """
 
 from __future__ import annotations
@@ -46,13 +54,14 @@ ROLES = ("before", "change", "after", "scratch")
 class Protocol:
     """Which protocol a run is, and the phases of its roles (see the module docstring)."""
 
-    kind: Literal["none", "adaptation", "generalize", "disturbance"] = "none"
+    kind: Literal["none", "adaptation", "generalize", "disturbance", "alternation"] = "none"
     before: str = ""  #: adaptation: the phase trained on the first world
     change: str = ""  #: adaptation: the phase on the changed world, learning on
     after: str = ""  #: adaptation: the phase back on the first world, learning on
     scratch: str = ""  #: adaptation: the changed world from the learner's initial state
     band: float = 1.2  #: [-] "within" an RMSE: at or below this multiple of it
     target_ratio: float = 0.2  #: [-] adaptation: the ratio to PD on the changed world to reach
+    blocks: tuple[str, ...] = ()  #: alternation: the phases of the blocks, in the order they run
 
     def __post_init__(self):
         p = []
@@ -67,11 +76,15 @@ class Protocol:
 def protocol_problems(cfg) -> list[tuple[str, str]]:
     """The protocol's roles against the config's phases, by dotted key (``protocol.change``)."""
     proto = cfg.protocol
-    if proto.kind != "adaptation":
-        return [(f"protocol.{r}", f"names a phase of the adaptation protocol, not of {proto.kind!r}")
-                for r in ROLES if getattr(proto, r)]
     phases = {ph.name: ph for ph in cfg.phases}
     p = []
+    if proto.kind != "alternation" and proto.blocks:
+        p.append(("protocol.blocks", f"names the blocks of the alternation protocol, not of {proto.kind!r}"))
+    if proto.kind == "alternation":
+        p += _block_problems(proto.blocks, phases, [ph.name for ph in cfg.phases])
+    if proto.kind != "adaptation":
+        return p + [(f"protocol.{r}", f"names a phase of the adaptation protocol, not of {proto.kind!r}")
+                    for r in ROLES if getattr(proto, r)]
     for role in ROLES:
         name = getattr(proto, role)
         if not name:
@@ -83,6 +96,22 @@ def protocol_problems(cfg) -> list[tuple[str, str]]:
     if not p and not phases[proto.scratch].restart_learner:
         p.append(("protocol.scratch", f"phase {proto.scratch!r} must have restart_learner: true (it is the learner "
                                       "trained from its initial state)"))
+    return p
+
+
+def _block_problems(blocks: tuple[str, ...], phases: dict, order: list[str]) -> list[tuple[str, str]]:
+    if len(blocks) < 2:
+        return [("protocol.blocks", f"must name at least two phases (the blocks that alternate), got {list(blocks)}")]
+    p = []
+    for i, name in enumerate(blocks):
+        if name not in phases:
+            p.append((f"protocol.blocks.{i}", f"names no phase: {name!r} (phases: {', '.join(phases)})"))
+        elif phases[name].controller == "pd":
+            p.append((f"protocol.blocks.{i}", f"phase {name!r} runs PD alone; a block needs the learner"))
+    if not p and [order.index(b) for b in blocks] != sorted(order.index(b) for b in blocks):
+        p.append(("protocol.blocks", "must name the phases in the order they run"))
+    if not p and len(set(blocks)) != len(blocks):
+        p.append(("protocol.blocks", "names a phase twice"))
     return p
 
 
@@ -201,12 +230,39 @@ def _disturbance(cfg, metrics: dict) -> dict:
     return {"kind": "disturbance", "phases": rows}
 
 
+def _alternation(cfg, metrics: dict) -> dict:
+    phases = {ph.name: ph for ph in cfg.phases}
+    band = cfg.protocol.band
+    level: dict = {}  # world -> last RMSE of the latest block on it
+    rows = []
+    for name in cfg.protocol.blocks:
+        ph = phases[name]
+        world = (cfg.trajectory_of(ph), cfg.plant_of(ph))
+        rmse = metrics["phases"].get(name, {}).get("rmse_deg", [])
+        pd = _pd_on(cfg, metrics, ph)
+        before = level.get(world)
+        rows.append({
+            "phase": name, "world": describe_reference(*world), "trials": len(rmse), "pd_rmse_deg": pd,
+            "first_rmse_deg": rmse[0] if rmse else None, "last_rmse_deg": rmse[-1] if rmse else None,
+            "first_ratio_to_pd": rmse[0] / pd if (rmse and pd) else None,
+            "last_ratio_to_pd": rmse[-1] / pd if (rmse and pd) else None,
+            "switch_cost": rmse[0] / before if (rmse and before) else None,
+            "recovery_trials": _first_at_or_below(rmse, None if before is None else band * before),
+        })
+        if rmse:
+            level[world] = rmse[-1]
+    costs = [r["switch_cost"] for r in rows if r["switch_cost"] is not None]
+    return {"kind": "alternation", "band": band, "blocks": rows,
+            "mean_switch_cost": sum(costs) / len(costs) if costs else None}
+
+
 def protocol_summary(cfg, metrics: dict) -> dict | None:
     """``metrics.json``'s ``protocol`` block for ``cfg.protocol`` (None for kind none)."""
     kind = cfg.protocol.kind
     if kind == "none":
         return None
-    return {"adaptation": _adaptation, "generalize": _generalize, "disturbance": _disturbance}[kind](cfg, metrics)
+    return {"adaptation": _adaptation, "generalize": _generalize, "disturbance": _disturbance,
+            "alternation": _alternation}[kind](cfg, metrics)
 
 
 def _f(value, spec: str = ".3f") -> str:
@@ -240,6 +296,15 @@ def protocol_lines(summary: dict | None) -> list[str]:
             lines.append(f"  {r['reference']:<44} {'yes' if r['trained'] else 'no':>7} {_f(r['pd_rmse_deg']):>7} "
                          f"{_f(r['pd_ff_rmse_deg']):>7} {_f(r['ff_rmse_deg']):>7} {_f(r['ratio_pd_ff_to_pd']):>9} "
                          f"{_f(r['ratio_ff_to_pd']):>7}")
+    elif kind == "alternation":
+        lines.append(f"  {'block':<14} {'world':<30} {'PD':>7} {'first/PD':>9} {'last/PD':>8} {'switch cost':>11} "
+                     f"{'recovery':>8}")
+        for r in summary["blocks"]:
+            lines.append(f"  {r['phase']:<14} {r['world']:<30} {_f(r['pd_rmse_deg']):>7} "
+                         f"{_f(r['first_ratio_to_pd']):>9} {_f(r['last_ratio_to_pd']):>8} "
+                         f"{_f(r['switch_cost'], '.2f'):>11} {_f(r['recovery_trials'], 'd'):>8}")
+        lines.append(f"  mean switch cost (first trial back on a world / its level before): "
+                     f"{_f(summary['mean_switch_cost'], '.2f')}; recovery: first trial <= {summary['band']:g}x it")
     else:
         lines.append(f"  {'phase':<20} {'controller':<10} {'torque [N m]':>12} {'peak dev [deg]':>14} "
                      f"{'recovery [s]':>12}")

@@ -225,6 +225,63 @@ phases:
     assert status == 2 and "protocol.scratch: names no phase: 'c'" in err
 
 
+def test_alternation_summary_by_hand(tmp_path):
+    """Switch cost: the first trial back on a world over the last of the latest block on it;
+    recovery: the first trial within band x that level; PD alone per world."""
+    cfg = load_config(_write(tmp_path, """\
+protocol: {kind: alternation, blocks: [train, on_1, off_1, on_2]}
+phases:
+  - {name: pd_off, controller: pd}
+  - {name: pd_on, controller: pd, plant: {arm: {payload_mass_kg: 0.125}}}
+  - {name: train, controller: pd+ff, learning: true, trials: 3}
+  - {name: on_1, controller: pd+ff, learning: true, trials: 3, plant: {arm: {payload_mass_kg: 0.125}}}
+  - {name: off_1, controller: pd+ff, learning: true, trials: 2}
+  - {name: on_2, controller: pd+ff, learning: true, trials: 3, plant: {arm: {payload_mass_kg: 0.125}}}
+"""))
+    m = _phase_metrics({"pd_off": [1.0], "pd_on": [2.0], "train": [0.9, 0.5, 0.2], "on_1": [0.8, 0.5, 0.4],
+                        "off_1": [0.3, 0.2], "on_2": [0.6, 0.5, 0.45]})
+    s = protocol_summary(cfg, m)
+    rows = {r["phase"]: r for r in s["blocks"]}
+    assert [r["phase"] for r in s["blocks"]] == ["train", "on_1", "off_1", "on_2"]
+    assert rows["on_1"]["pd_rmse_deg"] == 2.0 and rows["off_1"]["pd_rmse_deg"] == 1.0
+    assert rows["on_1"]["first_ratio_to_pd"] == pytest.approx(0.4) and rows["on_1"]["last_ratio_to_pd"] == 0.2
+    assert rows["train"]["switch_cost"] is None and rows["on_1"]["switch_cost"] is None  # first on their worlds
+    assert rows["off_1"]["switch_cost"] == pytest.approx(1.5)  # 0.3 / train's 0.2
+    assert rows["off_1"]["recovery_trials"] == 2  # first <= 1.2 * 0.2 = 0.24
+    assert rows["on_2"]["switch_cost"] == pytest.approx(1.5)  # 0.6 / on_1's 0.4
+    assert rows["on_2"]["recovery_trials"] == 3  # 0.45 <= 0.48; 0.5 is not
+    assert s["mean_switch_cost"] == pytest.approx(1.5)
+
+
+@pytest.mark.parametrize("blocks, key, message", [
+    ("[a]", "protocol.blocks:", "at least two"),
+    ("[a, c]", "protocol.blocks.1:", "names no phase: 'c'"),
+    ("[a, p]", "protocol.blocks.1:", "runs PD alone"),
+    ("[b, a]", "protocol.blocks:", "in the order they run"),
+])
+def test_bad_alternation_blocks_exit_2_naming_the_key(tmp_path, capsys, blocks, key, message):
+    path = _write(tmp_path, f"""\
+protocol: {{kind: alternation, blocks: {blocks}}}
+phases:
+  - {{name: p, controller: pd}}
+  - {{name: a, controller: pd+ff, learning: true}}
+  - {{name: b, controller: pd+ff, learning: true}}
+""")
+    status, _, err = _run([path, "--out", tmp_path / "runs"], capsys)
+    assert status == 2 and key in err and message in err, err
+
+
+def test_blocks_on_another_kind_exit_2(tmp_path, capsys):
+    path = _write(tmp_path, """\
+protocol: {kind: generalize, blocks: [a, b]}
+phases:
+  - {name: a, controller: pd+ff, learning: true}
+  - {name: b, controller: pd+ff, learning: true}
+""")
+    status, _, err = _run([path, "--out", tmp_path / "runs"], capsys)
+    assert status == 2 and "protocol.blocks:" in err and "alternation" in err
+
+
 def test_set_reaches_a_phase_disturbance(tmp_path):
     from experiments.configfile import load_config as load
 
@@ -287,3 +344,31 @@ def test_protocol_report_groups_runs_by_learner_and_gives_mean_and_range(tmp_pat
     assert "1.500 [1.000-2.000]" in peak_line and "0.500" in peak_line
     rec_line = next(ln for ln in out.splitlines() if "recovery" in ln)
     assert "0.250" in rec_line and "1 none" in rec_line
+
+
+def test_an_alternation_run_writes_its_summary_figure_and_report(tmp_path, capsys):
+    """End to end on a short world (the SNN, 0.4 s trials): the summary in metrics.json matches the
+    phases' own RMSEs, the figure is drawn, and protocol_report reads it."""
+    from experiments import protocol_report
+
+    path = _write(tmp_path, """\
+protocol: {kind: alternation, blocks: [train, on_1, off_1]}
+phases:
+  - {name: pd_off, controller: pd}
+  - {name: pd_on, controller: pd, plant: {arm: {payload_mass_kg: 0.125}}}
+  - {name: train, controller: pd+ff, learning: true, trials: 2}
+  - {name: on_1, controller: pd+ff, learning: true, trials: 2, plant: {arm: {payload_mass_kg: 0.125}}}
+  - {name: off_1, controller: pd+ff, learning: true, trials: 2}
+""")
+    status, out, _ = _run([path, "--out", tmp_path / "runs"], capsys)
+    assert status == 0 and "protocol: alternation" in out and "switch cost" in out
+    run_dir = _only_run_dir(tmp_path / "runs")
+    m = _metrics(run_dir)
+    off = m["protocol"]["blocks"][2]
+    phases = m["phases"]
+    assert off["switch_cost"] == pytest.approx(phases["off_1"]["rmse_deg"][0] / phases["train"]["rmse_deg"][-1])
+    assert off["pd_rmse_deg"] == m["phases"]["pd_off"]["rmse_deg"][-1]
+    assert (run_dir / "figures" / "protocol.png").stat().st_size > 0
+    assert protocol_report.main([str(tmp_path / "runs"), "--wide"]) == 0
+    report = capsys.readouterr().out
+    assert "off_1 (sine 1 Hz 20 deg): switch cost" in report and "mean switch cost" in report
