@@ -5,7 +5,8 @@
 ``SWEEP_DIR`` is a sweep's directory of runs of one protocol config (for example
 ``configs/sweeps/protocol_payload.yaml``: the protocol for every learner and seeds 0-4). For every
 finished run it reads ``metrics.json``'s ``protocol`` block (:mod:`experiments.protocols`) and
-prints, per value of ``--by`` (a dotted key of the resolved config):
+prints, per value of ``--by`` (a dotted key of the resolved config, or several separated by commas
+to group by their combination):
 
 - adaptation: PD alone on the changed world, the ratio to it of the first changed trial and the
   best of the first ten, the trials to the target ratio, the re-adaptation trials, the level
@@ -33,12 +34,20 @@ import numpy as np
 from .rundir import RunDir, RunDirError
 
 
-def _label(run: RunDir, by: str) -> str:
-    data = run.read_config_data() or {}
+def _value(data: dict, key: str):
     value = data
-    for part in by.split("."):
+    for part in key.split("."):
         value = value.get(part) if isinstance(value, dict) else None
-    return str(value)
+    return value
+
+
+def _label(run: RunDir, by: str) -> str:
+    """The run's value of ``by``; of several comma-separated keys, ``key=value, key=value``."""
+    data = run.read_config_data() or {}
+    keys = [k.strip() for k in by.split(",") if k.strip()]
+    if len(keys) == 1:
+        return str(_value(data, keys[0]))
+    return ", ".join(f"{k.rsplit('.', 1)[-1]}={_value(data, k)}" for k in keys)
 
 
 def collect(sweep_dir: Path, by: str = "feedforward") -> dict[str, list[dict]]:
@@ -171,7 +180,8 @@ def format_rows(rows: list[Row], markdown: bool, wide: bool = False) -> str:
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m experiments.protocol_report", description=__doc__.split("\n")[0])
     parser.add_argument("sweep_dir", type=Path, help="a sweep's directory (holding one run directory per run)")
-    parser.add_argument("--by", default="feedforward", help="dotted config key to group by (default feedforward)")
+    parser.add_argument("--by", default="feedforward",
+                        help="dotted config key to group by, or several separated by commas (default feedforward)")
     parser.add_argument("--markdown", action="store_true", help="a markdown table")
     parser.add_argument("--wide", action="store_true", help="one column per learner: mean [lowest-highest seed]")
     args = parser.parse_args(argv)

@@ -344,6 +344,10 @@ def test_protocol_report_groups_runs_by_learner_and_gives_mean_and_range(tmp_pat
     assert "1.500 [1.000-2.000]" in peak_line and "0.500" in peak_line
     rec_line = next(ln for ln in out.splitlines() if "recovery" in ln)
     assert "0.250" in rec_line and "1 none" in rec_line
+    # two keys: grouped by their combination (each seed its own group here)
+    assert protocol_report.main([str(tmp_path), "--by", "feedforward, seed"]) == 0
+    out = capsys.readouterr().out
+    assert "feedforward=snn, seed=1 (seeds 1)" in out and "feedforward=ilc, seed=0 (seeds 0)" in out
 
 
 def test_an_alternation_run_writes_its_summary_figure_and_report(tmp_path, capsys):
