@@ -305,6 +305,11 @@ def test_protocol_configs_use_the_main_jobs_model(path):
         assert other["pd"]["kp"] < main["pd"]["kp"]
         other["pd"]["kp"] = main["pd"]["kp"]
         assert other["phases"] == to_plain(load_config(REPO / "configs" / "protocols" / "payload.yaml"))["phases"]
+    if path.stem == "generalize_wide_fields":  # generalize.yaml on a larger, broader granule code: those two only
+        wide = ["cerebellum.sizes.gr=1000", "cerebellum.encoding.rf_width=1.5"]
+        base = to_plain(load_config(REPO / "configs" / "protocols" / "generalize.yaml", wide))
+        assert other["phases"] == base["phases"] and other["cerebellum"] == base["cerebellum"]
+        other["cerebellum"] = main["cerebellum"]
     for key in ("dt_ms", "trajectory", "plant", "pd", "teaching", "cerebellum", "adaptive_filter", "ilc", "runtime"):
         assert main[key] == other[key], key
     assert cfg.protocol.kind != "none"
