@@ -166,6 +166,24 @@ def _n_spiking(src, limit):
 
 
 @numba.njit(cache=True)
+def _spike_product(event, src, w, out, blas, blas_dims, blas_consts, blas_flags):
+    """``out = src @ w`` for a dense connection from spikes (GR->PK, MF->DCN); 1 if made, 0 if
+    it is left to the caller's BLAS call. An :class:`~cerebellum_snn.synapses.EventSumConnection`
+    (``event``) is its own sum; otherwise the rows are added here where at most two sources
+    spiked (any order rounds alike), else by torch's ``sgemm_`` if its address ``blas`` is known."""
+    if event:
+        _event_sum(src, w, out)
+        return 1
+    if _n_spiking(src, 2) <= 2:
+        _rows_sum(src, w, out)
+        return 1
+    if blas != 0:
+        sgemm_row(blas, blas_dims, blas_consts, blas_flags, src, w, out)
+        return 1
+    return 0
+
+
+@numba.njit(cache=True)
 def _lif(F, S, C, start, x, dt):
     """``LIFNodes.forward`` in place for the cells ``start ... start + len(x)`` of F, S, C."""
     zero = np.float32(0.0)
@@ -212,25 +230,11 @@ def network_kernel(mf_now, io_now, io_prev, pk_noise, dcn_noise, F, S, x_gr, x_p
     # any order, hence BLAS's; otherwise torch's own BLAS call, from here if ``blas``; if one is
     # left, return before any state changed: the caller does it with BLAS and calls again
     if not ints[_DONE_GR_PK]:
-        if ints[_EVENT_GR_PK]:  # EventSumConnection: defined in any case, no BLAS
-            _event_sum(gr_f, w, x_pk)
-            ints[_DONE_GR_PK] = 1
-        elif _n_spiking(gr_f, 2) <= 2:
-            _rows_sum(gr_f, w, x_pk)
-            ints[_DONE_GR_PK] = 1
-        elif blas != 0:
-            sgemm_row(blas, blas_dims, blas_consts, blas_flags, gr_f, w, x_pk)
-            ints[_DONE_GR_PK] = 1
+        ints[_DONE_GR_PK] = _spike_product(ints[_EVENT_GR_PK], gr_f, w, x_pk, blas, blas_dims, blas_consts,
+                                           blas_flags)
     if not ints[_DONE_MF_DCN]:
-        if ints[_EVENT_MF_DCN]:
-            _event_sum(mf_f, w_mf_dcn, x_dcn)
-            ints[_DONE_MF_DCN] = 1
-        elif _n_spiking(mf_f, 2) <= 2:
-            _rows_sum(mf_f, w_mf_dcn, x_dcn)
-            ints[_DONE_MF_DCN] = 1
-        elif blas != 0:
-            sgemm_row(blas, blas_dims, blas_consts, blas_flags, mf_f, w_mf_dcn, x_dcn)
-            ints[_DONE_MF_DCN] = 1
+        ints[_DONE_MF_DCN] = _spike_product(ints[_EVENT_MF_DCN], mf_f, w_mf_dcn, x_dcn, blas, blas_dims, blas_consts,
+                                            blas_flags)
     if not ints[_DONE_MF_GR]:
         if _csr_sum(mf_f, mg_indptr, mg_indices, mg_data, x_gr, count, ints[_MF_GR_TERMS]):
             ints[_DONE_MF_GR] = 1
