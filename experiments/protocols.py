@@ -132,9 +132,9 @@ def describe_reference(traj, plant) -> str:
     return text
 
 
-def _last(metrics: dict, name: str) -> float | None:
-    pm = metrics["phases"].get(name)
-    return pm["rmse_deg"][-1] if pm and pm["rmse_deg"] else None
+def _last(metrics: dict, name: str, key: str = "rmse_deg") -> float | None:
+    values = metrics["phases"].get(name, {}).get(key)
+    return values[-1] if values else None
 
 
 def _first_at_or_below(values: list[float], limit: float | None) -> int | None:
@@ -143,22 +143,13 @@ def _first_at_or_below(values: list[float], limit: float | None) -> int | None:
     return next((i + 1 for i, v in enumerate(values) if v <= limit), None)
 
 
-def _pd_on(cfg, metrics: dict, phase) -> float | None:
-    """PD alone's last RMSE on ``phase``'s reference and plant (a pd phase of the same world)."""
+def _pd_on(cfg, metrics: dict, phase, key: str = "rmse_deg") -> float | None:
+    """PD alone's last ``key`` (RMSE by default) on ``phase``'s reference and plant (a pd phase of
+    the same world)."""
     world = (cfg.trajectory_of(phase), cfg.plant_of(phase))
     for ph in cfg.phases:
         if ph.controller == "pd" and (cfg.trajectory_of(ph), cfg.plant_of(ph)) == world:
-            return _last(metrics, ph.name)
-    return None
-
-
-def _pd_high_band_on(cfg, metrics: dict, phase) -> float | None:
-    """PD alone's last ``high_band_rmse_deg`` on ``phase``'s world, as :func:`_pd_on` finds it."""
-    world = (cfg.trajectory_of(phase), cfg.plant_of(phase))
-    for ph in cfg.phases:
-        if ph.controller == "pd" and (cfg.trajectory_of(ph), cfg.plant_of(ph)) == world:
-            values = metrics["phases"].get(ph.name, {}).get("high_band_rmse_deg")
-            return values[-1] if values else None
+            return _last(metrics, ph.name, key)
     return None
 
 
@@ -170,7 +161,7 @@ def _adaptation(cfg, metrics: dict) -> dict:
     pre = _last(metrics, proto.before)
     scratch = _last(metrics, proto.scratch)
     pd_change = _pd_on(cfg, metrics, phases[proto.change])
-    pd_change_high = _pd_high_band_on(cfg, metrics, phases[proto.change])
+    pd_change_high = _pd_on(cfg, metrics, phases[proto.change], "high_band_rmse_deg")
     ratios = [v / pd_change for v in change] if pd_change else []
     return {
         "kind": "adaptation",
