@@ -123,7 +123,7 @@ def reference(traj: Trajectory, steps: int, dt_s: float, lead_s: float = 0.0) ->
     """``traj.desired(k * dt_s + lead_s)`` for every tick ``k`` of a trial, as two lists (angle
     [rad], velocity [rad/s]): the same calls the loop made per tick, made once per trajectory.
     ``lead_s`` [s]: the learner's preview (0: the reference at the tick's own time)."""
-    values = [traj.desired(k * dt_s + lead_s) if lead_s else traj.desired(k * dt_s) for k in range(steps)]
+    values = [traj.desired(k * dt_s + lead_s) for k in range(steps)]  # (+ 0.0 leaves k dt_s as it is)
     return [v[0] for v in values], [v[1] for v in values]
 
 
