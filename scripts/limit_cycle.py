@@ -21,24 +21,22 @@ import sys
 
 import numpy as np
 
+from experiments.metrics import high_band_rmse
 from experiments.rundir import RunDir
 
 
 def split(e: np.ndarray, dt_s: float, cutoff_hz: float) -> dict[str, float]:
-    """RMS of ``e`` in total, at or below and above ``cutoff_hz``, and its largest line above it."""
+    """RMS of ``e`` in total, at or below and above ``cutoff_hz`` (the high band is the package's
+    per-trial ``high_band_rmse_deg``), and its largest line above the cut-off."""
     e = e - e.mean()
     n = e.size
-    spectrum = np.fft.rfft(e)
+    rms = float(np.sqrt(np.mean(e * e)))
+    high_rms = high_band_rmse(np.arange(n) * dt_s, e, np.zeros(n), cutoff_hz)
     f = np.fft.rfftfreq(n, dt_s)
-    power = np.abs(spectrum) ** 2 * 2.0 / n**2  # mean square per bin (one-sided)
-    power[0] /= 2.0
-    if n % 2 == 0:
-        power[-1] /= 2.0
-    high = f > cutoff_hz
-    amp = np.sqrt(2.0 * power)
-    peak = int(np.argmax(np.where(high, amp, 0.0)))
-    return {"rms": float(np.sqrt(power.sum())), "low": float(np.sqrt(power[~high].sum())),
-            "high": float(np.sqrt(power[high].sum())), "peak_hz": float(f[peak]), "peak": float(amp[peak])}
+    amp = 2.0 * np.abs(np.fft.rfft(e)) / n  # a line's amplitude (bins other than 0 and n/2)
+    peak = int(np.argmax(np.where(f > cutoff_hz, amp, 0.0)))
+    return {"rms": rms, "low": float(np.sqrt(max(rms**2 - high_rms**2, 0.0))), "high": high_rms,
+            "peak_hz": float(f[peak]), "peak": float(amp[peak])}
 
 
 def high_band(e: np.ndarray, dt_s: float, cutoff_hz: float) -> np.ndarray:
