@@ -33,7 +33,8 @@ Basis (``basis``), computed from the MF-delayed inputs, in this order:
 
   centres evenly spaced over ``angle_range_rad`` / ``velocity_range_rad_s`` (both ends included;
   a single one in the middle, with the range's width as its spacing), ``sigma = rf_width x``
-  centre spacing, inputs clipped to the ranges first (the edge cells code saturation), ``m`` the
+  centre spacing, inputs clipped to the ranges first (the edge cells code saturation; to
+  ``angle_clip_rad`` / ``velocity_clip_rad_s`` when set), ``m`` the
   ``measured_weight`` (as the SNN's encoding: the measured state drives the same cells).
 - ``filters``: the inputs normalised to the ranges, ``z = (x - mid) / half_width`` for the
   desired angle and velocity (and ``m`` times the normalised measured ones when ``m > 0``), raw
@@ -103,6 +104,10 @@ class AdaptiveFilterParams:
     rbf_grid: tuple[int, ...] = (10, 10)  #: (angle, velocity) Gaussians [-]
     angle_range_rad: tuple[float, ...] = (-0.5, 0.5)  #: centres span this; also the normalisation [rad]
     velocity_range_rad_s: tuple[float, ...] = (-1.5, 1.5)  #: the same for velocity [rad/s]
+    #: the Gaussians' inputs are clipped to this (None: ``angle_range_rad``), as the SNN's
+    #: ``encoding.angle_clip_rad``; the filters' normalisation keeps the range [rad]
+    angle_clip_rad: tuple[float, ...] | None = None
+    velocity_clip_rad_s: tuple[float, ...] | None = None  #: the same for velocity [rad/s]
     rf_width: float = 1.0  #: Gaussian sigma in units of the centre spacing [-]
     filter_time_constants_ms: tuple[float, ...] = (50.0, 200.0)  #: low-pass taus of the bank [ms]
     filter_include_raw: bool = True  #: the unfiltered normalised inputs are basis signals too
@@ -125,6 +130,9 @@ class AdaptiveFilterParams:
             problems.append(("rbf_grid", f"must be (angle, velocity), two integers > 0, got {self.rbf_grid!r}"))
         check_range(problems, "angle_range_rad", self.angle_range_rad, "rad")
         check_range(problems, "velocity_range_rad_s", self.velocity_range_rad_s, "rad/s")
+        for name, unit in (("angle_clip_rad", "rad"), ("velocity_clip_rad_s", "rad/s")):
+            if getattr(self, name) is not None:
+                check_range(problems, name, getattr(self, name), unit)
         check_positive(problems, "rf_width", self.rf_width, "-")
         taus = self.filter_time_constants_ms
         if not (isinstance(taus, tuple) and all(is_number(t) and t > 0 for t in taus)):
@@ -200,10 +208,12 @@ class AdaptiveFilter:
         cv, sv = _centres(p.rbf_grid[1], p.velocity_range_rad_s)
         self._rbf_centres = (ca, cv)
         self._rbf_inv_2var = (0.5 / (p.rf_width * sa) ** 2, 0.5 / (p.rf_width * sv) ** 2)
-        self._low = (float(p.angle_range_rad[0]), float(p.velocity_range_rad_s[0]))
-        self._high = (float(p.angle_range_rad[1]), float(p.velocity_range_rad_s[1]))
-        mid = (np.array(self._low) + np.array(self._high)) / 2.0
-        half = (np.array(self._high) - np.array(self._low)) / 2.0
+        clips = (p.angle_clip_rad or p.angle_range_rad, p.velocity_clip_rad_s or p.velocity_range_rad_s)
+        self._low = (float(clips[0][0]), float(clips[1][0]))  #: the Gaussians' input clip
+        self._high = (float(clips[0][1]), float(clips[1][1]))
+        mid = np.array([sum(p.angle_range_rad), sum(p.velocity_range_rad_s)]) / 2.0
+        half = np.array([p.angle_range_rad[1] - p.angle_range_rad[0],
+                         p.velocity_range_rad_s[1] - p.velocity_range_rad_s[0]]) / 2.0
         n_channels = 4 if p.measured_weight > 0 else 2
         scale = np.array([1.0, 1.0, p.measured_weight, p.measured_weight])[:n_channels]
         self._norm_mid = np.tile(mid, 2)[:n_channels]

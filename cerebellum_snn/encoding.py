@@ -7,7 +7,9 @@ over the configured range and fires with probability ``r_i dt`` per step::
 
     r_i(x) = r_base + (r_max - r_base) exp(-(x - c_i)^2 / (2 sigma^2)),  sigma = rf_width * spacing
 
-(values outside the range are clipped to it, so the edge fibres keep coding saturation). A layer
+(values outside the range are clipped to it, so the edge fibres keep coding saturation; with
+``angle_clip_rad`` / ``velocity_clip_rad_s`` to that interval instead, which may be narrower than
+the centres' range). A layer
 of several MF copies (:mod:`cerebellum_snn.scaling`) repeats one copy's centres in each copy.
 Gaussian receptive fields follow the EDLUT cerebellar controllers (Luque et al. 2011; Abadia et
 al. 2021, who use 10 box-shaped fields per variable at up to 500 Hz). Rate to spikes
@@ -109,8 +111,11 @@ class MossyFibreEncoder:
         self.centres = np.concatenate([np.tile(receptive_field_centres(per_copy, r), n_mf_copies) for r in ranges])
         spacing = lambda r: (r[1] - r[0]) / max(per_copy - 1, 1)  # noqa: E731
         self._inv_sigma = 1.0 / np.repeat([encoding.rf_width * spacing(r) for r in ranges], n)
-        self._low = np.repeat([r[0] for r in ranges], n)
-        self._high = np.repeat([r[1] for r in ranges], n)
+        angle_clip = encoding.angle_clip_rad or encoding.angle_range_rad
+        velocity_clip = encoding.velocity_clip_rad_s or encoding.velocity_range_rad_s
+        clips = [angle_clip, velocity_clip, angle_clip, ranges[3] if self.acceleration else velocity_clip]
+        self._low = np.repeat([c[0] for c in clips], n)
+        self._high = np.repeat([c[1] for c in clips], n)
         self._previous_velocity: float | None = None  #: last desired velocity (acceleration_fibres) [rad/s]
         self._p_base = encoding.mf_baseline_rate_hz * self.dt_ms / 1000.0
         self._p_span = (encoding.mf_max_rate_hz - encoding.mf_baseline_rate_hz) * self.dt_ms / 1000.0

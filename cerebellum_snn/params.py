@@ -257,6 +257,13 @@ class EncodingParams:
 
     angle_range_rad: tuple[float, ...] = (-0.5, 0.5)  #: receptive-field centres span this [rad]
     velocity_range_rad_s: tuple[float, ...] = (-1.5, 1.5)  #: receptive-field centres span this [rad/s]
+    #: the desired and measured angle are clipped to this before they are coded (None: to
+    #: ``angle_range_rad``). Narrower than the range, an angle beyond it drives the cells of the
+    #: clip's edge, not those beyond it: set to a trained reference's span, a larger movement
+    #: drives the cells that were trained at the span's edge instead of cells never trained [rad]
+    angle_clip_rad: tuple[float, ...] | None = None
+    #: the same for the velocities (None: ``velocity_range_rad_s``) [rad/s]
+    velocity_clip_rad_s: tuple[float, ...] | None = None
     #: the fourth MF group codes the desired acceleration instead of the measured velocity: the
     #: backward difference of the desired velocity, ``(qdot_d[k] - qdot_d[k-1]) / dt`` (0 on a
     #: trial's first step), with centres over ``acceleration_range_rad_s2``; on the GR it feeds
@@ -296,6 +303,9 @@ class EncodingParams:
         problems: Problems = []
         _check_range(problems, "angle_range_rad", self.angle_range_rad, "rad")
         _check_range(problems, "velocity_range_rad_s", self.velocity_range_rad_s, "rad/s")
+        for name, unit in (("angle_clip_rad", "rad"), ("velocity_clip_rad_s", "rad/s")):
+            if getattr(self, name) is not None:
+                _check_range(problems, name, getattr(self, name), unit)
         _check_positive(problems, self, ("rf_width", "mf_max_rate_hz", "io_max_rate_hz"), "")
         _check_non_negative(problems, self, ("mf_baseline_rate_hz", "io_baseline_rate_hz", "measured_weight"), "")
         if not (
