@@ -181,6 +181,11 @@ class Config:
     #: t + this (a feed-forward controller knows the reference ahead; past the trial's end the
     #: reference's formula runs on). The PD, the teaching signal and the errors stay at t. 0: none
     feedforward_preview_ms: float = 0.0
+    #: ``trained``: the learner's state inputs are clipped to the span its learning phases' desired
+    #: states reach (their angle and velocity, minimum to maximum), written into
+    #: ``cerebellum.encoding`` and ``adaptive_filter`` (``angle_clip_rad``, ``velocity_clip_rad_s``)
+    #: when the config is loaded (:mod:`experiments.trained_span`); ``none``: as those keys say
+    feedforward_clip: Literal["none", "trained"] = "none"
     cerebellum: CerebellumParams = field(default_factory=CerebellumParams)
     adaptive_filter: AdaptiveFilterParams = field(default_factory=AdaptiveFilterParams)
     ilc: ILCParams = field(default_factory=ILCParams)

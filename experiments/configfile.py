@@ -25,6 +25,7 @@ import yaml
 from .config import Config
 from .memory import memory_problems
 from .schema import MISSING, SchemaProblems, build, field_hint, quote, to_plain, unknown_key
+from .trained_span import with_trained_clip
 
 MAX_YAML_BYTES = 1 << 20  #: [bytes] the largest YAML file read (a config is a few kB)
 MAX_YAML_DEPTH = 64  #: deepest nesting of mappings and lists in a YAML document
@@ -279,6 +280,8 @@ def config_from_dict(data: dict, src: str, overrides: list[str] | tuple[str, ...
     except SchemaProblems as err:
         problems.extend((src, key, msg) for key, msg in err.problems)
     else:  # what a run of this config would take, once it is known to be buildable
+        cfg, clip_problems = with_trained_clip(cfg)
+        problems.extend((src, key, msg) for key, msg in clip_problems)
         problems.extend((src, key, msg) for key, msg in memory_problems(cfg))
     if problems:
         raise ConfigError(problems)
@@ -288,8 +291,8 @@ def config_from_dict(data: dict, src: str, overrides: list[str] | tuple[str, ...
 #: what a phase may change for itself: partial blocks merged over the top-level ones
 PHASE_WORLD_BLOCKS = ("trajectory", "plant", "disturbance")
 #: what is the same in every phase: the learner's structure and how it runs
-PHASE_FIXED_KEYS = ("feedforward", "feedforward_period_ms", "feedforward_preview_ms", "cerebellum", "adaptive_filter",
-                    "ilc", "runtime")
+PHASE_FIXED_KEYS = ("feedforward", "feedforward_period_ms", "feedforward_preview_ms", "feedforward_clip", "cerebellum",
+                    "adaptive_filter", "ilc", "runtime")
 
 
 def _merged(base: Any, over: dict) -> dict:

@@ -310,6 +310,14 @@ def test_protocol_configs_use_the_main_jobs_model(path):
         base = to_plain(load_config(REPO / "configs" / "protocols" / "generalize.yaml", wide))
         assert other["phases"] == base["phases"] and other["cerebellum"] == base["cerebellum"]
         other["cerebellum"] = main["cerebellum"]
+    if path.stem == "generalize_trained_span":  # the wide-field code, its inputs clipped to the trained span
+        clips = ("angle_clip_rad", "velocity_clip_rad_s")
+        wide = to_plain(load_config(REPO / "configs" / "protocols" / "generalize_wide_fields.yaml"))
+        for block in (other["cerebellum"]["encoding"], other["adaptive_filter"]):
+            assert all(block[k] is not None for k in clips)
+            block.update(dict.fromkeys(clips))
+        assert other["phases"] == wide["phases"] and other["cerebellum"] == wide["cerebellum"]
+        other["cerebellum"] = main["cerebellum"]
     for key in ("dt_ms", "trajectory", "plant", "pd", "teaching", "cerebellum", "adaptive_filter", "ilc", "runtime"):
         assert main[key] == other[key], key
     assert cfg.protocol.kind != "none"
@@ -318,6 +326,21 @@ def test_protocol_configs_use_the_main_jobs_model(path):
         assert cfg.plant_of(ph).muscle == cfg.plant.muscle
     text = yaml.safe_load(path.read_text())
     assert text["name"] == path.stem
+
+
+def test_trained_span_clip_is_the_trained_sines_peak_angle_and_velocity():
+    """The clip of generalize_trained_span.yaml against the trained sine by hand: +-A and
+    +-2 pi f A (A in rad), for the SNN's fibres and the adaptive filter's Gaussians."""
+    cfg = load_config(REPO / "configs" / "protocols" / "generalize_trained_span.yaml")
+    (train,) = [ph for ph in cfg.phases if ph.learning]
+    ref = cfg.trajectory_of(train)
+    a = math.radians(ref.amplitude_deg)
+    for block in (cfg.cerebellum.encoding, cfg.adaptive_filter):
+        assert block.angle_clip_rad == pytest.approx((-a, a), abs=1e-4)
+        assert block.velocity_clip_rad_s == pytest.approx((-2 * math.pi * ref.frequency_hz * a,
+                                                           2 * math.pi * ref.frequency_hz * a), abs=1e-4)
+    tested = [cfg.trajectory_of(ph) for ph in cfg.phases if ph.name.endswith("_larger")]
+    assert tested and all(t.amplitude_deg > ref.amplitude_deg for t in tested)  # the protocol tests beyond it
 
 
 def test_payload_protocol_at_least_doubles_the_links_inertia():
