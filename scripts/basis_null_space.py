@@ -25,6 +25,7 @@ decoder's low-pass (``decoding.filter_tau_ms``), as its command does.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import sys
 from pathlib import Path
@@ -58,6 +59,51 @@ def response(learner, amplitude_rad: float, omega: float, dt_s: float) -> tuple[
     return x, u
 
 
+@dataclasses.dataclass(frozen=True)
+class Departure:
+    """A learner's command on one sine against the linear map it learned on the trained sine."""
+
+    amplitude_rad: float
+    omega: float
+    swing_kpa: float  #: half the command's peak-to-peak [kPa]
+    rms_kpa: float  #: RMS of command - L [kPa]
+    share: float  #: share of that mean square explained by h (1, q/A, qdot/(A w)); nan if it is 0
+
+
+def departures(learner, trained: tuple[float, float], sines: list[tuple[float, float]], dt_s: float,
+               alpha: float = 1.0) -> tuple[np.ndarray, list[Departure]]:
+    """The linear map ``(c, k, b)`` [kPa, kPa/rad, kPa s/rad] fitted on the ``trained`` sine
+    ``(amplitude [rad], omega [rad/s])``, and the departure from it on each of ``sines``.
+
+    ``learner``: anything with ``reset``, ``start_trial`` and ``step(desired, measured, e, u_fb)``
+    returning Pa, learning off. ``alpha``: the step weight of a first-order low-pass every
+    regressor goes through first (the SNN's decoder; 1.0: none).
+    """
+    a0, w0 = trained
+
+    def regressors(amplitude_rad: float, omega: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        x, u = response(learner, amplitude_rad, omega, dt_s)
+        q, v = x[:, 0], x[:, 1]
+        h = q * q / a0**2 + v * v / (a0 * w0) ** 2 - 1.0
+        lin = low_pass(np.stack([np.ones_like(q), q, v], axis=1), alpha)
+        null = low_pass(np.stack([h, h * q / a0, h * v / (a0 * w0)], axis=1), alpha)
+        per = x.shape[0] // CYCLES
+        fold = lambda y: y[per : per * CYCLES].reshape(CYCLES - 1, per, *y.shape[1:]).mean(axis=0)  # noqa: E731
+        return fold(lin), fold(null), fold(u)
+
+    lin, _, u = regressors(a0, w0)
+    coef, *_ = np.linalg.lstsq(lin, u, rcond=None)
+    out = []
+    for amplitude_rad, omega in sines:
+        lin, null, u = regressors(amplitude_rad, omega)
+        d = u - lin @ coef
+        fit, *_ = np.linalg.lstsq(null, d, rcond=None)
+        mean_square = float(np.mean(d * d))
+        share = 1.0 - float(np.mean((d - null @ fit) ** 2)) / mean_square if mean_square > 1e-18 else float("nan")
+        out.append(Departure(amplitude_rad, omega, 0.5 * float(u.max() - u.min()), math.sqrt(mean_square), share))
+    return coef, out
+
+
 def main(run_dir: str, phase: str = "train") -> None:
     run = RunDir(Path(run_dir))
     cfg = run.load_config()
@@ -71,41 +117,22 @@ def main(run_dir: str, phase: str = "train") -> None:
     learner = build_feedforward(cfg, load_init=False)
     learner.load_state_dict(weights[phase])
     learner.learning = False
-    dt = cfg.dt_ms / 1000.0
     alpha = 1.0 - math.exp(-cfg.dt_ms / cfg.cerebellum.decoding.filter_tau_ms) if cfg.feedforward == "snn" else 1.0
-    a0, w0 = math.radians(cfg.trajectory.amplitude_deg), 2.0 * math.pi * cfg.trajectory.frequency_hz
-
-    def regressors(amplitude_rad: float, omega: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """(linear regressors, null-space regressors, command), each of the last cycles, phase-averaged."""
-        x, u = response(learner, amplitude_rad, omega, dt)
-        q, v = x[:, 0], x[:, 1]
-        h = q * q / a0**2 + v * v / (a0 * w0) ** 2 - 1.0
-        lin = low_pass(np.stack([np.ones_like(q), q, v], axis=1), alpha)
-        null = low_pass(np.stack([h, h * q / a0, h * v / (a0 * w0)], axis=1), alpha)
-        per = x.shape[0] // CYCLES
-        fold = lambda y: y[per : per * CYCLES].reshape(CYCLES - 1, per, *y.shape[1:]).mean(axis=0)  # noqa: E731
-        return fold(lin), fold(null), fold(u)
-
-    lin, _, u = regressors(a0, w0)
-    coef, *_ = np.linalg.lstsq(lin, u, rcond=None)
-    print(f"{cfg.feedforward}: linear map fitted on the trained sine ({cfg.trajectory.amplitude_deg:g} deg, "
-          f"{cfg.trajectory.frequency_hz:g} Hz): c {coef[0]:.2f} kPa, k {math.radians(coef[1]):.3f} kPa/deg, "
-          f"b {math.radians(coef[2]):.4f} kPa s/deg; residual RMS {np.std(u - lin @ coef):.2f} kPa "
-          f"of a {0.5 * (u.max() - u.min()):.1f} kPa swing")
-    print(f"{'sine':>18s} {'command swing [kPa]':>20s} {'RMS u - L [kPa]':>16s} {'share in h (1, q, qdot)':>24s}")
-    seen = set()
+    trained = (math.radians(cfg.trajectory.amplitude_deg), 2.0 * math.pi * cfg.trajectory.frequency_hz)
+    sines = []
     for ph in cfg.phases:
         t = cfg.trajectory_of(ph)
-        key = (t.amplitude_deg, t.frequency_hz)
-        if t.kind != "sine" or t.offset_deg != 0.0 or key in seen:
-            continue
-        seen.add(key)
-        lin, null, u = regressors(math.radians(t.amplitude_deg), 2.0 * math.pi * t.frequency_hz)
-        d = u - lin @ coef
-        fit, *_ = np.linalg.lstsq(null, d, rcond=None)
-        share = 1.0 - np.mean((d - null @ fit) ** 2) / np.mean(d * d) if np.any(d) else float("nan")
-        label = f"{t.amplitude_deg:g} deg {t.frequency_hz:g} Hz"
-        print(f"{label:>18s} {0.5 * (u.max() - u.min()):20.1f} {np.sqrt(np.mean(d * d)):16.2f} {share:24.2f}")
+        key = (math.radians(t.amplitude_deg), 2.0 * math.pi * t.frequency_hz)
+        if t.kind == "sine" and t.offset_deg == 0.0 and key not in sines:
+            sines.append(key)
+    coef, rows = departures(learner, trained, sines, cfg.dt_ms / 1000.0, alpha)
+    print(f"{cfg.feedforward}: linear map fitted on the trained sine ({cfg.trajectory.amplitude_deg:g} deg, "
+          f"{cfg.trajectory.frequency_hz:g} Hz): c {coef[0]:.2f} kPa, k {math.radians(coef[1]):.3f} kPa/deg, "
+          f"b {math.radians(coef[2]):.4f} kPa s/deg")
+    print(f"{'sine':>18s} {'command swing [kPa]':>20s} {'RMS u - L [kPa]':>16s} {'share in h (1, q, qdot)':>24s}")
+    for r in rows:
+        label = f"{math.degrees(r.amplitude_rad):g} deg {r.omega / (2.0 * math.pi):g} Hz"
+        print(f"{label:>18s} {r.swing_kpa:20.1f} {r.rms_kpa:16.2f} {r.share:24.2f}")
 
 
 if __name__ == "__main__":
