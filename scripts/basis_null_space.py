@@ -32,6 +32,7 @@ from pathlib import Path
 
 import numpy as np
 
+from experiments.analyze import split_periodic
 from experiments.feedforward import build_feedforward
 from experiments.rundir import RunDir
 
@@ -88,8 +89,10 @@ def departures(learner, trained: tuple[float, float], sines: list[tuple[float, f
         lin = low_pass(np.stack([np.ones_like(q), q, v], axis=1), alpha)
         null = low_pass(np.stack([h, h * q / a0, h * v / (a0 * w0)], axis=1), alpha)
         per = x.shape[0] // CYCLES
-        fold = lambda y: y[per : per * CYCLES].reshape(CYCLES - 1, per, *y.shape[1:]).mean(axis=0)  # noqa: E731
-        return fold(lin), fold(null), fold(u)
+        def fold(y: np.ndarray) -> np.ndarray:  # the period-locked mean of the cycles after the first
+            return np.stack([split_periodic(col, per)[0] for col in y[per:].T], axis=-1)
+
+        return fold(lin), fold(null), split_periodic(u[per:], per)[0]
 
     lin, _, u = regressors(a0, w0)
     coef, *_ = np.linalg.lstsq(lin, u, rcond=None)
