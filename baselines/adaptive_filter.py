@@ -44,6 +44,11 @@ Basis (``basis``), computed from the MF-delayed inputs, in this order:
   bank of Dean et al. (2010).
 - ``bias`` (``bias: true``): a constant 1.
 
+Context (``contexts`` K > 1): one weight vector per context label, ``u = w_k . p`` and only
+``w_k`` learns, ``k`` the label in force (:attr:`AdaptiveFilter.context`, set per phase), as the
+SNN's context sub-grids give each label a granule population of its own
+(``cerebellum_snn.params.EncodingParams.contexts``); with one label the filter is told nothing.
+
 Default ``rbf+filters``: the linear channels alone span ``sin`` and ``cos`` at the trajectory's
 frequency (any amplitude and phase of the fundamental, at every amplitude of the movement), and
 the Gaussians add the harmonics that the muscles' nonlinearity asks for, local in the phase plane.
@@ -64,12 +69,14 @@ from baselines.validation import (
     Problems,
     check_bool,
     check_choice,
+    check_contexts,
     check_dt,
     check_finite,
     check_non_negative,
     check_optional_positive,
     check_positive,
     check_range,
+    context_label,
     is_number,
     raise_if,
 )
@@ -116,6 +123,8 @@ class AdaptiveFilterParams:
     beta_pa_per_s: float = 5.0e3
     w_max_pa: float | None = None  #: weights are clipped to [-w_max, w_max] [Pa]; None: unbounded
     w_init_pa: float = 0.0  #: every initial weight [Pa]
+    #: context labels, one weight vector each (1: no context signal; module docstring)
+    contexts: int = 1
 
     def __post_init__(self) -> None:
         problems: Problems = []
@@ -125,6 +134,7 @@ class AdaptiveFilterParams:
             check_non_negative(problems, "eligibility_delay_ms", self.eligibility_delay_ms, "ms")
         check_non_negative(problems, "measured_weight", self.measured_weight, "-")
         check_choice(problems, "basis", self.basis, _BASES)
+        check_contexts(problems, "contexts", self.contexts)
         if not (isinstance(self.rbf_grid, tuple) and len(self.rbf_grid) == 2
                 and all(isinstance(n, int) and not isinstance(n, bool) and n > 0 for n in self.rbf_grid)):
             problems.append(("rbf_grid", f"must be (angle, velocity), two integers > 0, got {self.rbf_grid!r}"))
@@ -225,7 +235,10 @@ class AdaptiveFilter:
         n_raw = n_channels if (self._use_filters and p.filter_include_raw) else 0
         self._slices = (n_rbf, n_rbf + n_raw, n_rbf + n_raw + taus.size * n_channels)
         self.n_basis = self._slices[2] + (1 if p.bias else 0)  #: number of basis signals
-        self._w = np.full(self.n_basis, float(p.w_init_pa))
+        #: one weight vector per context label; ``_w`` is the row of the label in force
+        self._bank = np.full((p.contexts, self.n_basis), float(p.w_init_pa))
+        self._context = 0
+        self._w = self._bank[0]
         self._p = np.zeros(self.n_basis)
         self._grid = self._p[:n_rbf].reshape(p.rbf_grid if n_rbf else (0, 0))
         if p.bias:
@@ -257,6 +270,17 @@ class AdaptiveFilter:
     @learning.setter
     def learning(self, on: bool) -> None:
         self._learning = bool(on)
+
+    @property
+    def context(self) -> int:
+        """The context label in force: whose weight vector commands and learns (always 0 with
+        ``contexts: 1``). Set per phase by the experiment loop; ``ValueError`` outside the labels."""
+        return self._context
+
+    @context.setter
+    def context(self, label: int) -> None:
+        self._context = context_label(label, self.params.contexts)
+        self._w = self._bank[self._context]
 
     def start_trial(self, steps: int) -> None:
         """Nothing to prepare (the filter has no trial-length state); checks ``steps`` > 0."""
@@ -346,8 +370,12 @@ class AdaptiveFilter:
 
     # ------------------------------------------------------------------ persistence
     def weights(self) -> dict[str, np.ndarray]:
-        """``{"weights_pa": w}``, in the basis order of :attr:`basis_labels` [Pa]."""
-        return {"weights_pa": self._w.copy()}
+        """``{"weights_pa": w}``, in the basis order of :attr:`basis_labels` [Pa]; with
+        ``contexts`` K > 1 a ``[K, n_basis]`` array, one row per label."""
+        return {"weights_pa": self._weights_out()}
+
+    def _weights_out(self) -> np.ndarray:
+        return self._bank[0].copy() if self.params.contexts == 1 else self._bank.copy()
 
     @property
     def basis_labels(self) -> tuple[str, ...]:
@@ -363,7 +391,7 @@ class AdaptiveFilter:
     def state_dict(self) -> dict:
         """Weights, low-pass states, delay lines, learning flag and last command (numpy arrays)."""
         return {
-            "weights_pa": self._w.copy(),
+            "weights_pa": self._weights_out(),
             "filter_state": self._filter_state.copy(),
             "delays": {"mf": self._mf_delay.state_dict(), "io": self._io_delay.state_dict(),
                        "eligibility": self._eligibility.state_dict()},
@@ -375,10 +403,11 @@ class AdaptiveFilter:
         """Restore :meth:`state_dict` output exactly; ``ValueError`` if a shape differs."""
         w = np.asarray(state["weights_pa"], dtype=float)
         f = np.asarray(state["filter_state"], dtype=float)
-        if w.shape != self._w.shape or f.shape != self._filter_state.shape:
+        expected = self._bank.shape if self.params.contexts > 1 else self._bank[0].shape
+        if w.shape != expected or f.shape != self._filter_state.shape:
             raise ValueError(f"state has weights {w.shape} / filter state {f.shape}, expected "
-                             f"{self._w.shape} / {self._filter_state.shape}")
-        self._w[:] = w
+                             f"{expected} / {self._filter_state.shape}")
+        self._bank[:] = w
         self._filter_state[:] = f
         self._mf_delay.load_state_dict(state["delays"]["mf"])
         self._io_delay.load_state_dict(state["delays"]["io"])

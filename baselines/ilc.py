@@ -35,7 +35,11 @@ falls monotonically if also ``L_p b < 2 (1 - a)`` (``0 < a < 1``: the frequency 
 The command has one value per tick of a trial, so every trial must have the same number of
 steps: the first :meth:`IterativeLearningController.start_trial` fixes it, later ones refuse
 another length. :meth:`~IterativeLearningController.reset` starts a trial's error record and
-never clears the command. numpy only.
+never clears the command.
+
+Context (``contexts`` K > 1): one stored command per context label; a trial replays and updates
+the command of the label in force (:attr:`IterativeLearningController.context`, set per phase
+between trials), the way ILC is run per task. With one label ILC is told nothing. numpy only.
 """
 
 from __future__ import annotations
@@ -50,10 +54,12 @@ from baselines.delay import delay_problem, delay_steps
 from baselines.validation import (
     Problems,
     check_choice,
+    check_contexts,
     check_dt,
     check_finite,
     check_non_negative,
     check_optional_positive,
+    context_label,
     raise_if,
 )
 from baselines.zero_phase import zero_phase_filter
@@ -76,6 +82,8 @@ class ILCParams:
     #: [Hz]; None: no Q filter
     q_cutoff_hz: float | None = 10.0
     command_limit_pa: float | None = None  #: |u| clipped to this after Q [Pa]; None: no clip
+    #: context labels, one stored command each (1: no context signal; module docstring)
+    contexts: int = 1
 
     def __post_init__(self) -> None:
         problems: Problems = []
@@ -88,6 +96,7 @@ class ILCParams:
         check_non_negative(problems, "lead_ms", self.lead_ms, "ms")
         check_optional_positive(problems, "q_cutoff_hz", self.q_cutoff_hz, "Hz", "no Q filter")
         check_optional_positive(problems, "command_limit_pa", self.command_limit_pa, "Pa", "no clip")
+        check_contexts(problems, "contexts", self.contexts)
         raise_if(problems)
 
 
@@ -145,7 +154,9 @@ class IterativeLearningController:
             raise ValueError("; ".join(f"{name} {message}" for name, message in found))
         self._lead = delay_steps(params.lead_ms, self.dt_ms, "lead_ms")
         self._steps = 0  # 0: not yet fixed by start_trial
-        self._command = np.zeros(0)
+        self._bank = np.zeros((params.contexts, 0))  #: one stored command per context label
+        self._context = 0
+        self._command = self._bank[0]  #: the row of the label in force
         self._error = np.zeros(0)
         self._k = 0
         self._in_trial = False
@@ -168,6 +179,21 @@ class IterativeLearningController:
     @learning.setter
     def learning(self, on: bool) -> None:
         self._learning = bool(on)
+
+    @property
+    def context(self) -> int:
+        """The context label in force: whose command a trial replays and updates (always 0 with
+        ``contexts: 1``). ``ValueError`` outside the labels or during a trial."""
+        return self._context
+
+    @context.setter
+    def context(self, label: int) -> None:
+        label = context_label(label, self.params.contexts)
+        if self._in_trial and label != self._context:
+            raise ValueError(f"ILC context changed from {self._context} to {label} during a trial "
+                             f"(step {self._k} of {self._steps}): a trial replays one label's command")
+        self._context = label
+        self._command = self._bank[label]
 
     def reset(self) -> None:
         """Start of a trial: the step index and error record restart; the command is kept."""
@@ -198,7 +224,8 @@ class IterativeLearningController:
         steps = int(steps)
         if self._steps == 0:
             self._steps = steps
-            self._command = np.zeros(steps)
+            self._bank = np.zeros((self.params.contexts, steps))
+            self._command = self._bank[self._context]
             self._error = np.zeros(steps)
         elif steps != self._steps:
             raise ValueError(f"ILC stores a command of {self._steps} steps per trial, but this trial has {steps} "
@@ -279,14 +306,18 @@ class IterativeLearningController:
 
     # ------------------------------------------------------------------ persistence
     def weights(self) -> dict[str, np.ndarray]:
-        """``{"command_pa": u(k)}``, the stored command per tick [Pa] (empty before a trial)."""
-        return {"command_pa": self._command.copy()}
+        """``{"command_pa": u(k)}``, the stored command per tick [Pa] (empty before a trial); with
+        ``contexts`` K > 1 a ``[K, steps]`` array, one row per label."""
+        return {"command_pa": self._commands_out()}
+
+    def _commands_out(self) -> np.ndarray:
+        return self._bank[0].copy() if self.params.contexts == 1 else self._bank.copy()
 
     def state_dict(self) -> dict:
         """Command, error record, position in the trial, flags and diagnostics."""
         return {
             "steps": self._steps,
-            "command_pa": self._command.copy(),
+            "command_pa": self._commands_out(),
             "error": self._error.copy(),
             "k": self._k,
             "in_trial": self._in_trial,
@@ -301,10 +332,14 @@ class IterativeLearningController:
         steps = int(state["steps"])
         command = np.asarray(state["command_pa"], dtype=float)
         error = np.asarray(state["error"], dtype=float)
-        if command.shape != (steps,) or error.shape != (steps,):
-            raise ValueError(f"ILC state: command {command.shape} and error {error.shape} must both be ({steps},)")
+        k = self.params.contexts
+        shape = (steps,) if k == 1 else (k, steps)
+        if command.shape != shape or error.shape != (steps,):
+            raise ValueError(f"ILC state: command {command.shape} and error {error.shape} must be {shape} and "
+                             f"({steps},)")
         self._steps = steps
-        self._command = command.copy()
+        self._bank = command.reshape(k, steps).copy()
+        self._command = self._bank[self._context]
         self._error = error.copy()
         self._k = int(state["k"])
         self._in_trial = bool(state["in_trial"])

@@ -81,3 +81,20 @@ def check_dt(dt_ms: object) -> float:
     if not (is_number(dt_ms) and dt_ms > 0):
         raise ValueError(f"dt_ms must be a finite number > 0 ms, got {dt_ms!r}")
     return float(dt_ms)
+
+
+def check_contexts(problems: Problems, name: str, value: object) -> None:
+    """A count of context labels: an integer >= 1 (1: the learner is told no context)."""
+    if not (isinstance(value, int) and not isinstance(value, bool) and value >= 1):
+        problems.append((name, f"must be an integer >= 1 (1: no context signal), got {value!r}"))
+
+
+def context_label(label: object, contexts: int) -> int:
+    """``label`` as an int if it is a context label of ``contexts`` (0 to ``contexts - 1``);
+    ``ValueError`` naming the range otherwise."""
+    import numpy as np  # (numpy only where a label is checked)
+
+    if not (isinstance(label, (int, np.integer)) and not isinstance(label, bool) and 0 <= label < contexts):
+        raise ValueError(f"context label must be an integer in [0, {contexts - 1}] (contexts = {contexts}), "
+                         f"got {label!r}")
+    return int(label)

@@ -141,7 +141,8 @@ class CerebellarController:
         s = params.sizes
         rows = np.zeros(3, dtype=np.int64)  # the three streams' next rows, side by side
         self._draws = {
-            "mf": None if self.mf_encoder.regular else DrawAhead(self.mf_encoder.rng, s.mf, "random", 64, rows, 0),
+            "mf": None if self.mf_encoder.regular else DrawAhead(self.mf_encoder.rng, self.mf_encoder.centres.size,
+                                                                 "random", 64, rows, 0),
             "io": DrawAhead(self.io_encoder.rng, s.io, "random", 64, rows, 1),
             "noise": (DrawAhead(self.noise_rng, s.pk + s.dcn, "standard_normal", 64, rows, 2)
                       if params.noise.enabled else None),
@@ -198,6 +199,17 @@ class CerebellarController:
     def gr_pk_weights(self) -> torch.Tensor:
         """The live GR x PK weight tensor [mV] (``w[i, j]``: GR i -> PK j)."""
         return self.parts.gr_pk.w
+
+    @property
+    def context(self) -> int:
+        """The context label the context mossy fibres code (``encoding.contexts`` > 1; always 0
+        with one label, no context fibres). Set per phase by the experiment loop; not a state:
+        :meth:`reset` and :meth:`load_state_dict` leave it."""
+        return self.mf_encoder.context
+
+    @context.setter
+    def context(self, label: int) -> None:
+        self.mf_encoder.context = label
 
     # ------------------------------------------------------------------ one step
     def step(

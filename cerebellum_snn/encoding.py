@@ -7,6 +7,12 @@ over the configured range and fires with probability ``r_i dt`` per step::
 
     r_i(x) = r_base + (r_max - r_base) exp(-(x - c_i)^2 / (2 sigma^2)),  sigma = rf_width * spacing
 
+With ``encoding.contexts`` K > 1, ``K context_fibres`` fibres follow the four groups: a fifth
+variable, the context label ``k`` of :attr:`MossyFibreEncoder.context` (0 to K - 1, set per phase),
+with ``context_fibres`` fibres centred on each label and ``1 / sigma`` of :data:`CONTEXT_INV_SIGMA`
+(per label), so that a label's fibres fire at ``r_max`` in its context and at ``r_base`` in the
+others (a one-hot code: ``exp(-z^2 / 2)`` is 0.0 in float64 one label away).
+
 (values outside the range are clipped to it, so the edge fibres keep coding saturation; with
 ``angle_clip_rad`` / ``velocity_clip_rad_s`` to that interval instead, which may be narrower than
 the centres' range). A layer
@@ -43,7 +49,11 @@ import numpy as np
 from cerebellum_snn.params import EncodingParams, ParameterError, Problems, SizeParams
 from cerebellum_snn.scaling import grid_copies, mf_copies
 
-__all__ = ["MossyFibreEncoder", "OliveEncoder", "mossy_fibre_problems", "olive_problems", "receptive_field_centres"]
+#: 1 / sigma of a context fibre's field [1 / label]: one label away, ``exp(-0.5 z^2)`` underflows to 0
+CONTEXT_INV_SIGMA = 1.0e3
+
+__all__ = ["CONTEXT_INV_SIGMA", "MossyFibreEncoder", "OliveEncoder", "mossy_fibre_problems", "olive_problems",
+           "receptive_field_centres"]
 
 
 def _per_step_problems(name: str, rate_hz: float, dt_ms: float) -> Problems:
@@ -116,20 +126,43 @@ class MossyFibreEncoder:
         clips = [angle_clip, velocity_clip, angle_clip, ranges[3] if self.acceleration else velocity_clip]
         self._low = np.repeat([c[0] for c in clips], n)
         self._high = np.repeat([c[1] for c in clips], n)
+        #: context labels (1: no context fibres) and the label in force (:attr:`context`)
+        self.contexts = encoding.contexts
+        self._context = 0
+        if self.contexts > 1:  # the context fibres: label k's block centred on k, clipped to the labels
+            m = encoding.context_fibres
+            labels = np.repeat(np.arange(self.contexts, dtype=float), m)
+            self.centres = np.concatenate([self.centres, labels])
+            self._inv_sigma = np.concatenate([self._inv_sigma, np.full(labels.size, CONTEXT_INV_SIGMA)])
+            self._low = np.concatenate([self._low, np.zeros(labels.size)])
+            self._high = np.concatenate([self._high, np.full(labels.size, self.contexts - 1.0)])
+        n_layer = self.centres.size  # sizes.mf_layer(encoding)
         self._previous_velocity: float | None = None  #: last desired velocity (acceleration_fibres) [rad/s]
         self._p_base = encoding.mf_baseline_rate_hz * self.dt_ms / 1000.0
         self._p_span = (encoding.mf_max_rate_hz - encoding.mf_baseline_rate_hz) * self.dt_ms / 1000.0
-        self._x = np.empty(4 * n)
+        self._x = np.empty(n_layer)
         self.regular = encoding.mf_code == "regular"
         #: accumulated phase of every fibre (``mf_code: regular``; None for ``bernoulli``) [spikes]
-        self.phase = rng.random(4 * n) if self.regular else None
+        self.phase = rng.random(n_layer) if self.regular else None
+
+    @property
+    def context(self) -> int:
+        """The context label the context fibres code (0 to ``contexts - 1``; always 0 with one)."""
+        return self._context
+
+    @context.setter
+    def context(self, label: int) -> None:
+        if not (isinstance(label, (int, np.integer)) and not isinstance(label, bool) and 0 <= label < self.contexts):
+            raise ValueError(f"context label must be an integer in [0, {self.contexts - 1}] "
+                             f"(encoding.contexts = {self.contexts}), got {label!r}")
+        self._context = int(label)
 
     def reset(self) -> None:
         """Forget the last desired velocity (a trial's first step codes acceleration 0)."""
         self._previous_velocity = None
 
     def tables(self) -> tuple[np.ndarray, float, float]:
-        """What a compiled encoder needs: float64 ``[4, sizes.mf]`` rows lower clip, upper clip,
+        """What a compiled encoder needs: float64 ``[4, MF layer]`` rows lower clip, upper clip,
         centre and 1 / sigma of every fibre, and the per-step probabilities ``p_base``,
         ``p_span`` (``p = p_base + p_span exp(-z^2 / 2)``)."""
         return np.stack([self._low, self._high, self.centres, self._inv_sigma]), self._p_base, self._p_span
@@ -144,18 +177,19 @@ class MossyFibreEncoder:
         x[2 * n : 3 * n] = measured[0]
         if self.acceleration:
             previous, self._previous_velocity = self._previous_velocity, desired[1]
-            x[3 * n :] = 0.0 if previous is None else (desired[1] - previous) * 1000.0 / self.dt_ms
+            x[3 * n : 4 * n] = 0.0 if previous is None else (desired[1] - previous) * 1000.0 / self.dt_ms
         else:
-            x[3 * n :] = measured[1]
+            x[3 * n : 4 * n] = measured[1]
+        x[4 * n :] = self._context
         np.clip(x, self._low, self._high, out=x)
         z = (x - self.centres) * self._inv_sigma
         return self._p_base + self._p_span * np.exp(-0.5 * z * z)
 
     def encode(self, desired: tuple[float, float], measured: tuple[float, float],
                uniforms: np.ndarray | None = None) -> np.ndarray:
-        """One step of MF spikes (bool array of ``sizes.mf``).
+        """One step of MF spikes (bool array of the MF layer, ``sizes.mf_layer(encoding)``).
 
-        ``uniforms``: the Bernoulli code's ``sizes.mf`` uniform draws of this step, if drawn
+        ``uniforms``: the Bernoulli code's uniform draws (one per fibre) of this step, if drawn
         already from :attr:`rng` (:class:`cerebellum_snn.draws.DrawAhead`); by default drawn here.
         """
         p = self.probabilities(desired, measured)

@@ -19,6 +19,7 @@ Numbers handled per step, as the stages do::
 
     x  = MF delay line(desired, measured);  e = IO delay line(teaching error)
     MF: p_i = p_base + p_span exp((-0.5 z_i) z_i),  z_i = (clip(x_g(i), lo_i, hi_i) - c_i) / sigma_i
+        (x_g: the four delayed state variables, then the context label for the context fibres)
         regular: phase_i += p_i, spike and phase_i -= 1 when phase_i >= 1;  bernoulli: u_i < p_i
     IO: p = p0 + span max(+-e, 0) (one_sided) or max(p0 +- span e, 0) (push_pull), e in [-1, 1];
         spike when u_j < p_j
@@ -43,8 +44,9 @@ __all__ = ["CompiledStep", "controller_kernel", "controller_kernel_by_table"]
 _STATUS, _ENCODED, _N_PER, _REGULAR, _PUSH_PULL, _NOISE, _O_DCN, _HALF = range(8)
 #: ``rows`` slots (the draws' cursors, :class:`cerebellum_snn.draws.DrawAhead`)
 _MF_ROW, _IO_ROW, _NOISE_ROW = range(3)
-#: ``cd`` slots (float64): MF p_base, p_span; IO p0, p_span; decoder alpha, Hz per spike, gain
-_MF_BASE, _MF_SPAN, _IO_P0, _IO_SPAN, _ALPHA, _TO_HZ, _GAIN = range(7)
+#: ``cd`` slots (float64): MF p_base, p_span; IO p0, p_span; decoder alpha, Hz per spike, gain;
+#: the context label the context fibres code (``MossyFibreEncoder.context``)
+_MF_BASE, _MF_SPAN, _IO_P0, _IO_SPAN, _ALPHA, _TO_HZ, _GAIN, _CONTEXT = range(8)
 #: the step is done; an input was not finite (nothing changed); MF->GR's product is wanted
 #: (encoded, network not stepped); a block of draws is used up (nothing changed)
 STATUS_OK, STATUS_NON_FINITE, STATUS_MF_GR, STATUS_DRAWS = 0, 1, 2, 3
@@ -76,8 +78,8 @@ def _encode(q_d, v_d, q, v, err, ci, cd, rows, mf_buf, mf_pos, io_buf, io_pos, m
     regular = ci[_REGULAR] != 0
     row = rows[_MF_ROW]
     for i in range(mf_now.shape[1]):
-        g = i // n_per
-        xi = x0 if g == 0 else (x1 if g == 1 else (x2 if g == 2 else x3))
+        g = i // n_per  # 4 and above: the context fibres (encoding.contexts > 1)
+        xi = x0 if g == 0 else (x1 if g == 1 else (x2 if g == 2 else (x3 if g == 3 else cd[_CONTEXT])))
         xi = min(max(xi, mf_tab[0, i]), mf_tab[1, i])
         z = (xi - mf_tab[2, i]) * mf_tab[3, i]
         p = p_base + p_span * math.exp(-0.5 * z * z)
@@ -203,7 +205,9 @@ class CompiledStep:
         empty = np.zeros((1, 0))
         tab, p_base, p_span = mf_encoder.tables()
         io_p0, io_span = io_encoder.rates_per_step()
-        cd = np.array([p_base, p_span, io_p0, io_span, decoder.alpha, decoder.hz_per_spike, decoder.gain_pa_per_hz])
+        self._cd = cd = np.array([p_base, p_span, io_p0, io_span, decoder.alpha, decoder.hz_per_spike,
+                                  decoder.gain_pa_per_hz, mf_encoder.context])
+        self._mf_encoder = mf_encoder
         gr, pk, dcn = engine.spikes()
         self._ci = ci = np.zeros(8, dtype=np.int64)
         ci[_N_PER] = mf_encoder.n_per_variable
@@ -232,6 +236,7 @@ class CompiledStep:
     def step(self, q_d: float, v_d: float, q: float, v: float, err: float) -> float:
         """One step; the command [Pa]. Raises ValueError if an input is not finite."""
         engine = self.engine
+        self._cd[_CONTEXT] = self._mf_encoder.context  # (set per phase on the encoder)
         net = engine.begin_step(self._mf_now, self._io_now, self._pk_noise, self._dcn_noise)
         if net is not self._net:  # (an array was replaced: a new table; the old arrays are let go)
             self._table = address_table([*self._args, *net])

@@ -30,12 +30,18 @@ Connections (``Network.connections`` keys; weights are voltage jumps per spike, 
   ``m_v``, each at ``gr_1d_weight * mf_gr_mv``; with ``encoding.acceleration_fibres`` the fourth
   MF group codes the desired acceleration, feeds no grid cell and, with a third entry ``m_acc``
   of ``gr_1d``, the last ``m_acc`` cells, one per acceleration bin.
+  With ``encoding.contexts`` K > 1 each grid copy is K sub-grids, ``g = c K n_a n_v + k n_a n_v +
+  a n_v + b`` for label ``k``, wired alike to the state fibres; the ``context_fibres`` fibres of
+  label ``k`` (after the state fibres) inhibit every cell of the other labels' sub-grids at
+  ``-context_gate_weight * mf_gr_mv``, so only the sub-grid of the context in force fires and, its
+  own label's fibres not being wired to it, fires as the layer without contexts would.
 - ``("gr", "pk")`` excitatory, dense and plastic, :class:`cerebellum_snn.learning.CerebellarSTDP`
   (the only plastic synapses, as in the paper), seeded initial weights
   ``w_init (1 + jitter U(-1, 1))``, clamped to ``[w_min, w_max]`` (``w_min`` 0 by default).
 - ``("io", "pk")`` excitatory, one-to-one (one climbing fibre per Purkinje cell); the IO layer is
   also the rule's ``teacher``.
-- ``("mf", "dcn")`` excitatory, all-to-all (the DCN's tonic drive, Abadia et al. 2021).
+- ``("mf", "dcn")`` excitatory, all-to-all from the state fibres (the DCN's tonic drive, Abadia et
+  al. 2021); the context fibres' rows are 0.
 - GR->PK and MF->DCN are BindsNET ``Connection``s (a dense float32 product) or, by
   ``connectivity.synaptic_sum``, :class:`cerebellum_snn.synapses.EventSumConnection` (the
   event-driven sum of the spiking rows; by default for a layer of more than one granule grid).
@@ -110,7 +116,7 @@ def _mf_gr_weights(params: CerebellumParams) -> torch.Tensor:
     n_a, n_v = enc.gr_grid
     n_copies = grid_copies(sizes, enc)
     per_copy = n // mf_copies(n_copies)  # fibres per variable in one MF copy
-    w = np.zeros((sizes.mf, sizes.gr), dtype=np.float32)
+    w = np.zeros((sizes.mf_layer(enc), sizes.gr), dtype=np.float32)
     if any(enc.gr_1d):  # one grid copy and one-dimensional cells after it
         gr_angle_bin = np.arange(n_a * n_v) // n_v
         gr_velocity_bin = np.arange(n_a * n_v) % n_v
@@ -142,8 +148,9 @@ def _mf_gr_weights(params: CerebellumParams) -> torch.Tensor:
                     block, con.mf_gr_mv * enc.gr_1d_weight * scale, 0.0)
             start += n_bins
     else:  # k copies of the grid, each on its own pair of MF copies (cerebellum_snn.scaling)
-        cell = np.arange(sizes.gr) % (n_a * n_v)  # the cell within its grid copy
-        pairs = np.array(copy_pairs(n_copies)).repeat(n_a * n_v, axis=0)  # (angle, velocity) MF copy of each GR
+        n_ctx = enc.contexts  # each copy is one sub-grid per context label, on the copy's MF fibres
+        cell = np.arange(sizes.gr) % (n_a * n_v)  # the cell within its (sub-)grid
+        pairs = np.array(copy_pairs(n_copies)).repeat(n_a * n_v * n_ctx, axis=0)  # (angle, velocity) MF copy of each GR
         gr_angle = (pairs[:, 0], cell // n_v)
         gr_velocity = (pairs[:, 1], cell % n_v)
         fibre = np.arange(n)
@@ -160,6 +167,11 @@ def _mf_gr_weights(params: CerebellumParams) -> torch.Tensor:
             # a fibre drives a granule cell where both are of the same MF copy and the same bin
             block = (fibres[0][:, None] == grs[0][None, :]) & (fibres[1][:, None] == grs[1][None, :])
             w[group * n : (group + 1) * n] = np.where(block, con.mf_gr_mv * scale, 0.0)
+        if n_ctx > 1:  # label k's fibres inhibit every cell of the other labels' sub-grids
+            label = (np.arange(sizes.gr) // (n_a * n_v)) % n_ctx
+            fibre_label = np.repeat(np.arange(n_ctx), enc.context_fibres)
+            w[4 * n :] = np.where(fibre_label[:, None] != label[None, :],
+                                  -con.mf_gr_mv * enc.context_gate_weight, 0.0)
     return torch.from_numpy(w)
 
 
@@ -182,7 +194,7 @@ def build_network(params: CerebellumParams, dt_ms: float, generator: torch.Gener
     """
     sizes, con, lp = params.sizes, params.connectivity, params.learning
     net = Network(dt=dt_ms, batch_size=1, learning=True)
-    mf = Input(n=sizes.mf)
+    mf = Input(n=sizes.mf_layer(params.encoding))
     io = Input(n=sizes.io)
     gr = _lif(sizes.gr, params.neurons.gr)
     pk = _lif(sizes.pk, params.neurons.pk)
@@ -208,7 +220,9 @@ def build_network(params: CerebellumParams, dt_ms: float, generator: torch.Gener
         tau_kernel=lp.tau_kernel_ms,
     )
     io_pk = Connection(source=io, target=pk, w=con.io_pk_mv * eye)
-    mf_dcn = summing(source=mf, target=dcn, w=torch.full((sizes.mf, sizes.dcn), con.mf_dcn_mv))
+    w_mf_dcn = torch.full((mf.n, sizes.dcn), con.mf_dcn_mv)
+    w_mf_dcn[sizes.mf :] = 0.0  # context fibres, if any, drive no DCN cell: its tonic drive is the state fibres'
+    mf_dcn = summing(source=mf, target=dcn, w=w_mf_dcn)
     pk_dcn = Connection(source=pk, target=dcn, w=-con.pk_dcn_inhibition_mv * eye)
     for (src, tgt), conn in (
         (("mf", "gr"), mf_gr),

@@ -122,6 +122,11 @@ class SizeParams:
         """Mossy fibres coding each of the four joint-state variables."""
         return self.mf // 4
 
+    def mf_layer(self, encoding: "EncodingParams") -> int:
+        """Mossy fibres in the network's MF layer: ``mf`` state fibres, then with
+        ``encoding.contexts`` K > 1 the ``K encoding.context_fibres`` context fibres."""
+        return self.mf + (encoding.contexts * encoding.context_fibres if encoding.contexts > 1 else 0)
+
     @property
     def half(self) -> int:
         """Cells in each (agonist / antagonist) half of PK, IO and DCN."""
@@ -292,6 +297,18 @@ class EncodingParams:
     #: weight of measured-state MF onto GR relative to desired-state MF (0: GR code the desired
     #: state only, a pure feed-forward inverse model; the measured MF still drive the DCN) [-]
     measured_weight: float = 0.0
+    #: context labels the cerebellum is told (1: none, no context fibres; the learner is blind to
+    #: a phase's ``context``). With K > 1, ``K context_fibres`` mossy fibres after the four state
+    #: groups code the phase's label one-hot (label k's fibres at ``mf_max_rate_hz``, the others at
+    #: ``mf_baseline_rate_hz``), and the granule layer is K sub-grids per grid copy: sub-grid k's
+    #: cells fire only in context k, the others' fibres inhibiting them (``context_gate_weight``).
+    #: Explicit context coding on mossy fibres as Luque et al. (2011, Int. J. Neural Syst. 21:385)
+    contexts: int = 1
+    context_fibres: int = 4  #: mossy fibres per context label (with contexts > 1)
+    #: weight of a context fibre onto each granule cell of another label's sub-grid, in units of
+    #: ``-mf_gr_mv`` (inhibitory): 4 fibres at 4 silence a cell whose four state fibres all fire at
+    #: the maximum rate (tests/test_context.py) [-]
+    context_gate_weight: float = 4.0
     #: ``"one_sided"``: each half codes one sign, the other half stays at baseline (EDLUT);
     #: ``"push_pull"``: the other half moves down by the same amount (clipped at 0 Hz), so a
     #: zero-mean error leaves the mean IO rate, and hence the weights' drift, unchanged
@@ -329,7 +346,14 @@ class EncodingParams:
         if not isinstance(self.acceleration_fibres, bool):
             problems.append(("acceleration_fibres", f"must be true or false, got {self.acceleration_fibres!r}"))
         _check_range(problems, "acceleration_range_rad_s2", self.acceleration_range_rad_s2, "rad/s^2")
-        _check_positive(problems, self, ("gr_1d_weight",), "")
+        _check_positive(problems, self, ("gr_1d_weight", "context_gate_weight"), "")
+        for name in ("contexts", "context_fibres"):
+            value = getattr(self, name)
+            if not (isinstance(value, int) and not isinstance(value, bool) and value >= 1):
+                problems.append((name, f"must be an integer >= 1, got {value!r}"))
+        if self.contexts != 1 and isinstance(self.gr_1d, tuple) and any(self.gr_1d):
+            problems.append(("contexts", f"must be 1 with one-dimensional granule cells (gr_1d {self.gr_1d!r}): "
+                                         "the context sub-grids are copies of the grid"))
         if self.mf_code not in ("bernoulli", "regular"):
             problems.append(("mf_code", f"must be 'bernoulli' or 'regular', got {self.mf_code!r}"))
         if self.io_code not in ("one_sided", "push_pull"):

@@ -20,6 +20,10 @@ Purkinje cell, see what the reference layer's did:
   ratio ``nu0 / nu1``, hence each synapse's LTP/LTD balance ``nu0 = 0.75 tau nu1 r_IO0``, is kept;
 - MF->DCN (all-to-all): ``mf_dcn_mv`` times ``R0 / R``: the DCN's tonic drive is held.
 
+With ``encoding.contexts`` K > 1 a copy is K sub-grids of the grid, one per context label, on the
+same MF copies; only the sub-grid of the context in force fires, so one copy still has one active
+cell per point of the state space and the rule counts copies of K sub-grids.
+
 Not changed: the granule grid and its bins, every neuron, the olive, PK/IO/DCN counts (each PK
 cell's statistics above do not depend on how many PK cells there are), the decoder.
 
@@ -81,10 +85,11 @@ def copy_pairs(n_copies: int) -> list[tuple[int, int]]:
     return [(c % r, c // r) for c in range(n_copies)]
 
 
-def copies(gr: int, gr_grid: tuple[int, ...]) -> int:
-    """Granule grid copies in a layer of ``gr`` cells (``gr // (n_a n_v)``; 1 for a bad grid)."""
+def copies(gr: int, gr_grid: tuple[int, ...], contexts: int = 1) -> int:
+    """Granule grid copies in a layer of ``gr`` cells (``gr // (n_a n_v K)``, a copy being one
+    sub-grid per context label, K = ``contexts``; 1 for a bad grid)."""
     try:
-        cells = int(gr_grid[0]) * int(gr_grid[1])
+        cells = int(gr_grid[0]) * int(gr_grid[1]) * max(int(contexts), 1)
     except (TypeError, ValueError, IndexError):
         return 1
     return max(gr // cells, 1) if cells > 0 else 1
@@ -93,7 +98,7 @@ def copies(gr: int, gr_grid: tuple[int, ...]) -> int:
 def grid_copies(sizes, encoding) -> int:
     """The granule grid copies the network is built with: 1 with one-dimensional cells
     (``encoding.gr_1d``, which the rule does not replicate), else :func:`copies`."""
-    return 1 if any(encoding.gr_1d) else copies(sizes.gr, encoding.gr_grid)
+    return 1 if any(encoding.gr_1d) else copies(sizes.gr, encoding.gr_grid, encoding.contexts)
 
 
 def scale_factor(reference_copies: int, n_copies: int) -> float:
@@ -117,7 +122,8 @@ def resolve(sizes, learning, connectivity, encoding, scaling) -> tuple[dict, lis
     No groups where nothing changes (``rule: none``, or k equal to the reference copies).
     """
     n_a, n_v = encoding.gr_grid
-    cells = n_a * n_v
+    contexts = encoding.contexts
+    cells = n_a * n_v * contexts  # one copy: a sub-grid per context label, one of them active at a time
     n_1d = sum(encoding.gr_1d)
     if n_1d:  # one-dimensional cells after the grid: one copy, never replicated
         if cells + n_1d != sizes.gr:
@@ -128,13 +134,16 @@ def resolve(sizes, learning, connectivity, encoding, scaling) -> tuple[dict, lis
         return {}, _grid_problems(sizes, encoding, 1)
     if scaling.rule != "replicate":
         if cells != sizes.gr:
+            labels = f" x {contexts} context labels" if contexts > 1 else ""
             return {}, [("encoding.gr_grid", f"product must equal sizes.gr ({sizes.gr}) with scaling.rule: none, "
-                                             f"got {n_a} x {n_v} = {cells}")]
+                                             f"got {n_a} x {n_v}{labels} = {cells}")]
         return {}, _grid_problems(sizes, encoding, 1)
     if sizes.gr % cells:
-        return {}, [("sizes.gr", f"must be a whole number of granule grids of {n_a} x {n_v} = {cells} cells under "
+        grid = f"{n_a} x {n_v}" + (f" x {contexts} context labels" if contexts > 1 else "")
+        return {}, [("sizes.gr", f"must be a whole number of granule grids of {grid} = {cells} cells under "
                                  f"scaling.rule: replicate (copies of the grid), got {sizes.gr}; give a multiple of "
-                                 f"{cells}, or encoding.gr_grid with n_a x n_v = sizes.gr")]
+                                 f"{cells}, or encoding.gr_grid with n_a x n_v = sizes.gr"
+                                 + (" / encoding.contexts" if contexts > 1 else ""))]
     k, k0 = sizes.gr // cells, scaling.reference_copies
     r, r0 = mf_copies(k), mf_copies(k0)
     if k == k0:

@@ -93,6 +93,11 @@ class Phase:
     ``restart_learner``: before the phase's first trial the learner goes back to its state at the
     start of the run (its initial weights, a fresh learner trained from scratch, e.g. the
     payload protocol's reference of what 40 trials from scratch reach on the loaded arm).
+
+    ``context``: the context label of the phase's trials (which arm, which task), told to the
+    learner when it has more than one label (``cerebellum.encoding.contexts``,
+    ``adaptive_filter.contexts``, ``ilc.contexts``: :meth:`Config.context_of`); with one label
+    the learner is told nothing, so the same phases run with and without a context signal.
     """
 
     name: str
@@ -105,9 +110,12 @@ class Phase:
     disturbance: Disturbance | None = None
     references: tuple[Trajectory, ...] | None = None
     restart_learner: bool = False
+    context: int = 0
 
     def __post_init__(self):
         p = []
+        if not (isinstance(self.context, int) and not isinstance(self.context, bool) and self.context >= 0):
+            p.append(("context", f"must be an integer label >= 0, got {self.context!r}"))
         if self.references is not None and not self.references:
             p.append(("references", "must list at least one reference (or be left out: every trial runs the "
                                     "phase's trajectory)"))
@@ -292,6 +300,11 @@ class Config:
             if ph.plant is not None:
                 p += [(f"{prefix}plant.{k}" if k not in ("dt_s", "dt_ms") else "dt_ms", m)
                       for k, m in tick_problems(ph.plant, self.dt_s)]
+        labels = self.learner_contexts
+        for i, ph in enumerate(self.phases):
+            if labels > 1 and ph.context >= labels:
+                p.append((f"phases.{i}.context", f"must be a label below {self.learner_key}.contexts = {labels} (the "
+                                                 f"labels the {self.feedforward} learner is told), got {ph.context}"))
         if self.feedforward == "ilc":  # one stored command per tick: one trial length
             ff = [(i, ph) for i, ph in enumerate(self.phases) if ph.controller != "pd"]
             lengths = {self.steps_of(ph) for _, ph in ff}
@@ -333,6 +346,23 @@ class Config:
         if phase.references:
             return phase.references[trial % len(phase.references)]
         return self.trajectory if phase.trajectory is None else phase.trajectory
+
+    @property
+    def learner_key(self) -> str:
+        """Where the feed-forward learner's context labels are set (the dotted key's group)."""
+        return {"snn": "cerebellum.encoding", "adaptive_filter": "adaptive_filter", "ilc": "ilc"}[self.feedforward]
+
+    @property
+    def learner_contexts(self) -> int:
+        """Context labels the feed-forward learner is built with (1: it is told none)."""
+        if self.feedforward == "snn":
+            return self.cerebellum.encoding.contexts
+        return (self.adaptive_filter if self.feedforward == "adaptive_filter" else self.ilc).contexts
+
+    def context_of(self, phase: Phase) -> int:
+        """The label the learner is told in ``phase``: the phase's ``context`` when the learner has
+        more than one label, else 0 (a learner of one label is blind to the phases' labels)."""
+        return phase.context if self.learner_contexts > 1 else 0
 
     def references_of(self, phase: Phase) -> tuple[Trajectory, ...]:
         """Every reference the trials of ``phase`` run (its list, or its one reference)."""

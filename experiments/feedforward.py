@@ -12,6 +12,9 @@ never ask which one they have:
 ``reset()``                        start-of-trial state (delay lines, filters, neuron state);
                                    never what was learned
 ``learning`` (settable bool)       plasticity on or off
+``context`` (settable int)         the context label in force, set before every trial from
+                                   the phase (:meth:`Config.context_of`; always 0 for a
+                                   learner of one label); ValueError outside its labels
 ``start_trial(steps)``             before the first tick of a trial of ``steps`` ticks
 ``step(desired, measured,          one tick: (angle [rad], velocity [rad/s]) twice, the
 teaching_error, feedback_pa)``     dimensionless teaching signal, the PD command [Pa];
@@ -107,6 +110,14 @@ class SampleAndHold:
     @learning.setter
     def learning(self, on: bool) -> None:
         self.learner.learning = on
+
+    @property
+    def context(self) -> int:
+        return self.learner.context
+
+    @context.setter
+    def context(self, label: int) -> None:
+        self.learner.context = label
 
     def reset(self) -> None:
         self.learner.reset()

@@ -171,9 +171,12 @@ def filter_weights(weights_by_phase: dict, path: Path) -> bool:
         return False
     before, after_name, after = found
     fig, ax = plt.subplots(figsize=(9, 3.6))
-    idx = np.arange(after.size)
-    ax.bar(idx, after * 1e-3, width=1.0, color="tab:green", label=f"after ({after_name})")
-    ax.step(idx, before * 1e-3, where="mid", color="k", lw=0.8, label="before")
+    after, before = np.atleast_2d(after), np.atleast_2d(before)  # a row per context label (contexts > 1)
+    idx = np.arange(after.shape[1])
+    for k, row in enumerate(after):
+        label = f"after ({after_name})" + (f", context {k}" if len(after) > 1 else "")
+        ax.bar(idx, row * 1e-3, width=1.0, alpha=1.0 if len(after) == 1 else 0.6, label=label)
+    ax.step(idx, before[0] * 1e-3, where="mid", color="k", lw=0.8, label="before")
     ax.set_xlabel("basis signal (RBF grid cells, then raw and filtered inputs, then the bias)")
     ax.set_ylabel("weight [kPa per unit activity]")
     ax.set_title("Adaptive filter: what it learned")
@@ -186,12 +189,15 @@ def filter_weights(weights_by_phase: dict, path: Path) -> bool:
 def ilc_command(cfg: Config, weights_by_phase: dict, path: Path) -> bool:
     """ILC's stored feed-forward command over the trial, after each phase that changed it."""
     commands = [(name, _array(sd, "command_pa")) for name, sd in weights_by_phase.items()]
-    commands = [(name, c) for name, c in commands if c is not None and c.ndim == 1 and c.size > 1]
+    commands = [(name, np.atleast_2d(c)) for name, c in commands if c is not None and c.ndim in (1, 2)
+                and c.shape[-1] > 1]  # (a row per context label with contexts > 1)
     if not commands:
         return False
     fig, ax = plt.subplots(figsize=(8, 3.6))
     for name, c in commands:
-        ax.plot(np.arange(c.size) * cfg.dt_s, c * 1e-3, lw=1, label=name)
+        for k, row in enumerate(c):
+            ax.plot(np.arange(row.size) * cfg.dt_s, row * 1e-3, lw=1,
+                    label=name + (f", context {k}" if len(c) > 1 else ""))
     ax.set_xlabel("time in trial [s]")
     ax.set_ylabel("stored command u_ff [kPa]")
     ax.set_title("ILC: the stored command after each phase")

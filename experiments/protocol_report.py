@@ -42,12 +42,15 @@ def _value(data: dict, key: str):
 
 
 def _label(run: RunDir, by: str) -> str:
-    """The run's value of ``by``; of several comma-separated keys, ``key=value, key=value``."""
+    """The run's value of ``by``; of several comma-separated keys, ``key=value, key=value``, each
+    key by its last part (its last two where last parts repeat: ``adaptive_filter.contexts``)."""
     data = run.read_config_data() or {}
     keys = [k.strip() for k in by.split(",") if k.strip()]
     if len(keys) == 1:
         return str(_value(data, keys[0]))
-    return ", ".join(f"{k.rsplit('.', 1)[-1]}={_value(data, k)}" for k in keys)
+    last = [k.rsplit(".", 1)[-1] for k in keys]
+    names = [".".join(k.split(".")[-2:]) if last.count(n) > 1 else n for k, n in zip(keys, last)]
+    return ", ".join(f"{name}={_value(data, k)}" for name, k in zip(names, keys))
 
 
 def collect(sweep_dir: Path, by: str = "feedforward") -> dict[str, list[dict]]:

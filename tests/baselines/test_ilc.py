@@ -270,3 +270,12 @@ def test_step_dependent_problems():
     with pytest.raises(ValueError, match="Nyquist"):
         IterativeLearningController(dataclasses.replace(p, lead_ms=2.0), 1.0)
     IterativeLearningController(p, 0.5)
+
+
+def test_the_context_cannot_change_during_a_trial():
+    ilc = IterativeLearningController(ILCParams(contexts=2), 1.0)
+    ilc.start_trial(10)
+    ilc.step((0.0, 0.0), (0.0, 0.0), 0.0, 1.0)
+    with pytest.raises(ValueError, match="context changed from 0 to 1 during a trial"):
+        ilc.context = 1
+    ilc.context = 0  # the same label is no change

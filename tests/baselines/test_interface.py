@@ -98,3 +98,41 @@ def test_state_survives_torch_save_with_arrays_as_tensors(cls, params_cls):
     learner.end_trial()
     for name, value in learner.weights().items():
         np.testing.assert_array_equal(restored.weights()[name], value)
+
+
+def _trial(learner, label, phase, steps=150):
+    learner.context = label
+    learner.reset()
+    learner.start_trial(steps)
+    out = [learner.step((0.3 * np.sin(k / 20 + phase), 0.2), (0.05, 0.1), np.cos(k / 15 + phase), 2e3 * phase)
+           for k in range(steps)]
+    learner.end_trial()
+    return np.array(out)
+
+
+@pytest.mark.parametrize("cls, params_cls", LEARNERS)
+def test_each_context_label_learns_as_a_learner_of_its_trials_alone(cls, params_cls):
+    """With ``contexts: 2``, label k's weights (and commands) after interleaved trials are those of
+    a one-label learner given label k's trials alone: the labels do not interfere."""
+    import dataclasses
+
+    two = cls(dataclasses.replace(params_cls(), contexts=2), dt_ms=1.0)
+    alone = [cls(params_cls(), dt_ms=1.0) for _ in range(2)]
+    for learner in (two, *alone):
+        learner.learning = True
+    for label, phase in ((0, 0.0), (1, 1.0), (0, 0.5), (1, 2.0), (0, 1.5)):
+        u_two = _trial(two, label, phase)
+        u_alone = _trial(alone[label], 0, phase)
+        np.testing.assert_array_equal(u_two, u_alone)
+    (name, bank), = two.weights().items()
+    assert bank.shape[0] == 2
+    for label in (0, 1):
+        np.testing.assert_array_equal(bank[label], alone[label].weights()[name])
+    assert not np.array_equal(bank[0], bank[1])
+    fresh = cls(dataclasses.replace(params_cls(), contexts=2), dt_ms=1.0)
+    fresh.load_state_dict(two.state_dict())
+    np.testing.assert_array_equal(fresh.weights()[name], bank)
+    with pytest.raises(ValueError, match=r"context label must be an integer in \[0, 1\]"):
+        two.context = 2
+    with pytest.raises(ValueError, match=r"\[0, 0\]"):
+        alone[0].context = 1

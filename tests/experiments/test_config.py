@@ -239,3 +239,25 @@ def test_ilc_refuses_phases_of_different_lengths(tmp_path):
     with pytest.raises(ConfigError) as err:
         load_config(path)
     assert any(k == "phases.1.trajectory.duration_s" and "ILC" in m for _, k, m in err.value.problems)
+
+
+@pytest.mark.parametrize("top, key", [
+    ("feedforward: adaptive_filter\nadaptive_filter: {contexts: 2}\n", "adaptive_filter.contexts"),
+    ("feedforward: ilc\nilc: {contexts: 2}\n", "ilc.contexts"),
+    ("cerebellum: {sizes: {gr: 200}, encoding: {contexts: 2}}\n", "cerebellum.encoding.contexts"),
+])
+def test_a_phase_context_must_be_a_label_of_the_learner(tmp_path, top, key):
+    with pytest.raises(ConfigError) as err:
+        load_config(_phased(tmp_path, "{name: x, controller: pd+ff, context: 2}", top=top))
+    assert [(k, key in m) for _, k, m in err.value.problems] == [("phases.1.context", True)], err.value.problems
+    cfg = load_config(_phased(tmp_path, "{name: x, controller: pd+ff, context: 1}", top=top))
+    assert cfg.learner_contexts == 2 and cfg.context_of(cfg.phases[1]) == 1
+
+
+def test_a_learner_of_one_label_is_told_no_context(tmp_path):
+    cfg = load_config(_phased(tmp_path, "{name: x, controller: pd+ff, context: 3}"))
+    assert cfg.learner_contexts == 1 and cfg.phases[1].context == 3 and cfg.context_of(cfg.phases[1]) == 0
+    for bad in ("-1", "1.5", "true"):
+        with pytest.raises(ConfigError) as err:
+            load_config(_phased(tmp_path, f"{{name: x, controller: pd+ff, context: {bad}}}"))
+        assert any(k == "phases.1.context" for _, k, _ in err.value.problems), err.value.problems

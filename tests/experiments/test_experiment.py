@@ -316,3 +316,32 @@ def test_a_phase_runs_on_its_own_reference_and_plant(tmp_path):
     # the periodic metrics: PD alone lags the sine and falls short of its amplitude (docs/model.md 1.10)
     lag, ratio = m["phases"]["loaded"]["phase_lag_ms"][0], m["phases"]["loaded"]["amplitude_ratio"][0]
     assert 0 < lag < 200 and 0.3 < ratio < 1.0
+
+
+def test_each_phase_tells_the_learner_its_context(tmp_path):
+    """An adaptive filter of two labels: the phase of label 1 learns into row 1 alone, so the
+    labels' weight rows are those of two one-label runs, each given only its own phase."""
+    from experiments.configfile import config_from_dict
+    from experiments.experiment import run_experiment
+
+    def cfg(contexts, phases):
+        return config_from_dict({"feedforward": "adaptive_filter", "adaptive_filter": {"contexts": contexts},
+                                 "trajectory": {"amplitude_deg": 20.0, "frequency_hz": 1.0, "duration_s": 0.5},
+                                 "phases": phases}, "ctx")
+    a = {"name": "a", "controller": "pd+ff", "learning": True, "trials": 2}
+    b = {"name": "b", "controller": "pd+ff", "learning": True, "trials": 1, "context": 1,
+         "plant": {"arm": {"payload_mass_kg": 0.1}}}
+    both = run_experiment(cfg(2, [a, b]), tmp_path / "both", "ctx")
+    only_a = run_experiment(cfg(1, [a]), tmp_path / "a", "ctx")
+    only_b = run_experiment(cfg(1, [{**b, "context": 0}]), tmp_path / "b", "ctx")
+    assert both["phases"]["b"]["rmse_deg"] == only_b["phases"]["b"]["rmse_deg"]
+    assert both["phases"]["a"]["rmse_deg"] == only_a["phases"]["a"]["rmse_deg"]
+    from experiments.rundir import RunDir
+
+    def weights(name, phase):
+        return np.asarray(RunDir(tmp_path / name).read_weights()[phase]["weights_pa"])
+    bank = weights("both", "b")
+    assert bank.shape[0] == 2
+    np.testing.assert_array_equal(bank[0], weights("a", "a"))
+    np.testing.assert_array_equal(bank[1], weights("b", "b"))
+    assert np.abs(bank[1]).max() > 0

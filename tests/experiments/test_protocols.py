@@ -376,6 +376,13 @@ def test_protocol_report_groups_runs_by_learner_and_gives_mean_and_range(tmp_pat
     assert protocol_report.main([str(tmp_path), "--by", "feedforward, seed"]) == 0
     out = capsys.readouterr().out
     assert "feedforward=snn, seed=1 (seeds 1)" in out and "feedforward=ilc, seed=0 (seeds 0)" in out
+    # keys whose last parts repeat are named by their last two
+    for d in tmp_path.iterdir():
+        text = (d / RunDir.CONFIG).read_text()
+        (d / RunDir.CONFIG).write_text(text + "ilc: {contexts: 2}\nadaptive_filter: {contexts: 1}\n")
+    assert protocol_report.main([str(tmp_path), "--by", "feedforward,adaptive_filter.contexts,ilc.contexts"]) == 0
+    out = capsys.readouterr().out
+    assert "feedforward=snn, adaptive_filter.contexts=1, ilc.contexts=2 (seeds 0, 1)" in out
 
 
 def test_an_alternation_run_writes_its_summary_figure_and_report(tmp_path, capsys):
