@@ -282,6 +282,11 @@ class AdaptiveFilter:
         self._context = context_label(label, self.params.contexts)
         self._w = self._bank[self._context]
 
+    def copy_context(self, source: int, target: int) -> None:
+        """Label ``target``'s weight vector becomes a copy of label ``source``'s."""
+        source, target = (context_label(x, self.params.contexts) for x in (source, target))
+        self._bank[target] = self._bank[source]
+
     def start_trial(self, steps: int) -> None:
         """Nothing to prepare (the filter has no trial-length state); checks ``steps`` > 0."""
         if not (isinstance(steps, (int, np.integer)) and not isinstance(steps, bool) and steps > 0):

@@ -195,6 +195,14 @@ class IterativeLearningController:
         self._context = label
         self._command = self._bank[label]
 
+    def copy_context(self, source: int, target: int) -> None:
+        """Label ``target``'s stored command becomes a copy of label ``source``'s (``ValueError``
+        during a trial)."""
+        source, target = (context_label(x, self.params.contexts) for x in (source, target))
+        if self._in_trial:
+            raise ValueError("ILC copy_context during a trial: a trial replays one label's command")
+        self._bank[target] = self._bank[source]
+
     def reset(self) -> None:
         """Start of a trial: the step index and error record restart; the command is kept."""
         self._k = 0

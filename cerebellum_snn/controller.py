@@ -31,7 +31,7 @@ import torch
 from cerebellum_snn.construction import controller_problems, delay_steps
 from cerebellum_snn.decoding import DcnDecoder
 from cerebellum_snn.draws import DrawAhead
-from cerebellum_snn.encoding import MossyFibreEncoder, OliveEncoder
+from cerebellum_snn.encoding import MossyFibreEncoder, OliveEncoder, context_label
 from cerebellum_snn.engines import FusedEngine, make_engine
 from cerebellum_snn.fused_controller import CompiledStep
 from cerebellum_snn.network import LAYER_NAMES, build_network
@@ -210,6 +210,17 @@ class CerebellarController:
     @context.setter
     def context(self, label: int) -> None:
         self.mf_encoder.context = label
+
+    def copy_context(self, source: int, target: int) -> None:
+        """Label ``target``'s granule sub-grids take label ``source``'s GR->PK weights (cell for
+        cell, in every grid copy): a new context starts from what a known one taught."""
+        enc = self.params.encoding
+        source, target = (context_label(label, enc.contexts) for label in (source, target))
+        cells = enc.gr_grid[0] * enc.gr_grid[1]
+        of_label = (torch.arange(self.params.sizes.gr) // cells) % enc.contexts
+        w = self.gr_pk_weights
+        with torch.no_grad():
+            w[of_label == target] = w[of_label == source]
 
     # ------------------------------------------------------------------ one step
     def step(

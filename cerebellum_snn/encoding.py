@@ -52,8 +52,8 @@ from cerebellum_snn.scaling import grid_copies, mf_copies
 #: 1 / sigma of a context fibre's field [1 / label]: one label away, ``exp(-0.5 z^2)`` underflows to 0
 CONTEXT_INV_SIGMA = 1.0e3
 
-__all__ = ["CONTEXT_INV_SIGMA", "MossyFibreEncoder", "OliveEncoder", "mossy_fibre_problems", "olive_problems",
-           "receptive_field_centres"]
+__all__ = ["CONTEXT_INV_SIGMA", "MossyFibreEncoder", "OliveEncoder", "context_label", "mossy_fibre_problems",
+           "olive_problems", "receptive_field_centres"]
 
 
 def _per_step_problems(name: str, rate_hz: float, dt_ms: float) -> Problems:
@@ -73,6 +73,15 @@ def olive_problems(encoding: EncodingParams, dt_ms: float) -> Problems:
     """What :class:`OliveEncoder` refuses at step ``dt_ms``: the highest olive rate must be at
     most one spike per step (``(field, message)`` pairs; the constructor raises them)."""
     return _per_step_problems("io_max_rate_hz", encoding.io_max_rate_hz, dt_ms)
+
+
+def context_label(label: object, contexts: int) -> int:
+    """``label`` as an int if it is one of ``contexts`` labels (0 to ``contexts - 1``); else
+    ``ValueError`` naming the range."""
+    if not (isinstance(label, (int, np.integer)) and not isinstance(label, bool) and 0 <= label < contexts):
+        raise ValueError(f"context label must be an integer in [0, {contexts - 1}] "
+                         f"(encoding.contexts = {contexts}), got {label!r}")
+    return int(label)
 
 
 def receptive_field_centres(n: int, value_range: tuple[float, ...]) -> np.ndarray:
@@ -152,10 +161,7 @@ class MossyFibreEncoder:
 
     @context.setter
     def context(self, label: int) -> None:
-        if not (isinstance(label, (int, np.integer)) and not isinstance(label, bool) and 0 <= label < self.contexts):
-            raise ValueError(f"context label must be an integer in [0, {self.contexts - 1}] "
-                             f"(encoding.contexts = {self.contexts}), got {label!r}")
-        self._context = int(label)
+        self._context = context_label(label, self.contexts)
 
     def reset(self) -> None:
         """Forget the last desired velocity (a trial's first step codes acceleration 0)."""

@@ -98,6 +98,11 @@ class Phase:
     learner when it has more than one label (``cerebellum.encoding.contexts``,
     ``adaptive_filter.contexts``, ``ilc.contexts``: :meth:`Config.context_of`); with one label
     the learner is told nothing, so the same phases run with and without a context signal.
+
+    ``context_from``: before the phase's first trial, the learner's map for the phase's label
+    is set to its map for this label (a new context starting from what a known one taught:
+    ``copy_context``); None: it starts where that label last was. Ignored, as the labels are, by
+    a learner of one label.
     """
 
     name: str
@@ -111,9 +116,19 @@ class Phase:
     references: tuple[Trajectory, ...] | None = None
     restart_learner: bool = False
     context: int = 0
+    context_from: int | None = None
 
     def __post_init__(self):
         p = []
+        if self.context_from is not None and not (isinstance(self.context_from, int)
+                                                  and not isinstance(self.context_from, bool)
+                                                  and self.context_from >= 0):
+            p.append(("context_from", f"must be an integer label >= 0 or null, got {self.context_from!r}"))
+        elif self.context_from is not None and self.context_from == self.context:
+            p.append(("context_from", f"must differ from the phase's context ({self.context}): a label copied onto "
+                                      "itself changes nothing"))
+        if self.context_from is not None and self.controller == "pd":
+            p.append(("context_from", "must be null with controller 'pd' (the cerebellum does not run)"))
         if not (isinstance(self.context, int) and not isinstance(self.context, bool) and self.context >= 0):
             p.append(("context", f"must be an integer label >= 0, got {self.context!r}"))
         if self.references is not None and not self.references:
@@ -302,9 +317,11 @@ class Config:
                       for k, m in tick_problems(ph.plant, self.dt_s)]
         labels = self.learner_contexts
         for i, ph in enumerate(self.phases):
-            if labels > 1 and ph.context >= labels:
-                p.append((f"phases.{i}.context", f"must be a label below {self.learner_key}.contexts = {labels} (the "
-                                                 f"labels the {self.feedforward} learner is told), got {ph.context}"))
+            for key in ("context", "context_from"):
+                value = getattr(ph, key)
+                if labels > 1 and value is not None and value >= labels:
+                    p.append((f"phases.{i}.{key}", f"must be a label below {self.learner_key}.contexts = {labels} "
+                                                   f"(the labels the {self.feedforward} learner is told), got {value}"))
         if self.feedforward == "ilc":  # one stored command per tick: one trial length
             ff = [(i, ph) for i, ph in enumerate(self.phases) if ph.controller != "pd"]
             lengths = {self.steps_of(ph) for _, ph in ff}

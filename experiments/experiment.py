@@ -14,7 +14,8 @@ How a run ends (``metrics.json``'s ``status``):
 A disturbed phase (``cfg.disturbance_of(phase)``) runs each trial twice, first without the
 torque from the same learner state, which is then restored: the twin is what the disturbance
 metrics compare against (:func:`experiments.metrics.disturbance_metrics`). A phase with
-``restart_learner`` puts the learner back to its state at the start of the run first.
+``restart_learner`` puts the learner back to its state at the start of the run first, and
+``context_from`` then copies a label's map onto the phase's label.
 
 - ``interrupted``: SIGINT (KeyboardInterrupt) or, with ``handle_signals``, SIGTERM; the trial in
   progress (or the figures) is dropped, everything finished is written (``weights.pt`` gets
@@ -117,6 +118,8 @@ def _run_locked(cfg: Config, run: RunDir, config_path: str, progress: bool, resu
                     bar.set_description(f"{phase.name} {trial + 1}/{phase.trials}")
                     if trial == 0 and phase.restart_learner:
                         record.restart_learner()
+                    if trial == 0 and phase.context_from is not None and cfg.learner_contexts > 1:
+                        learner.copy_context(phase.context_from, cfg.context_of(phase))
                     arm = arms[cfg.plant_of(phase)]
                     twin = _undisturbed_twin(cfg, phase, arm, pd, learner, trial)
                     result = run_trial(cfg, phase, arm, pd, learner, trial=trial)

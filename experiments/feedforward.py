@@ -15,6 +15,8 @@ never ask which one they have:
 ``context`` (settable int)         the context label in force, set before every trial from
                                    the phase (:meth:`Config.context_of`; always 0 for a
                                    learner of one label); ValueError outside its labels
+``copy_context(source, target)``   label ``target``'s map becomes label ``source``'s (a
+                                   phase's ``context_from``)
 ``start_trial(steps)``             before the first tick of a trial of ``steps`` ticks
 ``step(desired, measured,          one tick: (angle [rad], velocity [rad/s]) twice, the
 teaching_error, feedback_pa)``     dimensionless teaching signal, the PD command [Pa];

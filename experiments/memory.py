@@ -45,19 +45,20 @@ def memory_parts(cfg: Config) -> dict[str, tuple[int, str, str]]:
         parts["learner"] = _yardstick(cfg, steps)
         return parts
     sz = cfg.cerebellum.sizes
-    neurons = sz.mf + sz.io + sz.gr + sz.pk + sz.dcn
+    n_mf = sz.mf_layer(cfg.cerebellum.encoding)  # the state fibres, and context fibres if any
+    neurons = n_mf + sz.io + sz.gr + sz.pk + sz.dcn
     raster_steps = min(steps, round(rec.raster_window_s / cfg.dt_s))
     kept_ff = (sum(ph.trials for ph in cfg.phases if ph.controller != "pd") if rec.trace_all_trials
                else sum(ph.controller != "pd" for ph in cfg.phases))
     parts["rasters"] = ((1 + 3 * kept_ff) * raster_steps * neurons, "recording.raster_window_s",
                         f"{raster_steps} ticks x {neurons} neurons in {kept_ff} kept trial(s)")
-    weights = sz.mf * sz.gr + sz.gr * sz.pk + sz.io * sz.pk + sz.mf * sz.dcn + sz.pk * sz.dcn
+    weights = n_mf * sz.gr + sz.gr * sz.pk + sz.io * sz.pk + n_mf * sz.dcn + sz.pk * sz.dcn
     live = 4 * weights + 32 * neurons
     state = live + 4 * sz.gr * sz.pk  # a state_dict: every weight and neuron state, and gr_pk_weights again
-    build = 12 * sz.gr * sz.pk + 6 * sz.mf * sz.gr  # the initial weights' draw, the MF->GR map
+    build = 12 * sz.gr * sz.pk + 6 * n_mf * sz.gr  # the initial weights' draw, the MF->GR map
     n_phases = len(cfg.phases)
     parts["cerebellum"] = (live + build + (3 * n_phases + 4) * state, "cerebellum.sizes",
-                           f"{weights} synapses (mf {sz.mf}, gr {sz.gr}, pk {sz.pk}) and {n_phases + 2} saved states")
+                           f"{weights} synapses (mf {n_mf}, gr {sz.gr}, pk {sz.pk}) and {n_phases + 2} saved states")
     return parts
 
 

@@ -1,9 +1,6 @@
-# The payload-switching protocol (configs/protocols/context_switch.yaml) with and without a context
-# signal, every feed-forward learner, seeds 0-4, on the stable PD loop of payload_stable_pd.yaml (kp 2.25e6: no limit cycle with the payload; docs/protocols.md,
-# "A context signal"). contexts 1: the learner is blind to the phases' labels (the shipped model);
-# contexts 2: it is told the label, the nominal arm 0 and the loaded arm 1 (the SNN: 4 context
-# mossy fibres per label and a 10 x 10 granule sub-grid per label, 200 cells; the adaptive filter: a
-# weight vector per label; ILC: a stored command per label). The table:
+# protocol_context_signal.yaml (payload switching with and without a context signal, every
+# learner, seeds 0-4) on the stable PD loop of payload_stable_pd.yaml (kp 2.25e6: no limit cycle
+# with the payload; docs/protocols.md, "A context signal"). The table:
 #   python -m experiments.protocol_report runs/protocol_context_signal_stable_pd --wide --markdown \
 #       --by feedforward,cerebellum.encoding.contexts,adaptive_filter.contexts,ilc.contexts
 name: protocol_context_signal_stable_pd

@@ -136,3 +136,19 @@ def test_each_context_label_learns_as_a_learner_of_its_trials_alone(cls, params_
         two.context = 2
     with pytest.raises(ValueError, match=r"\[0, 0\]"):
         alone[0].context = 1
+
+
+@pytest.mark.parametrize("cls, params_cls", LEARNERS)
+def test_a_copied_label_commands_as_its_source(cls, params_cls):
+    import dataclasses
+
+    two = cls(dataclasses.replace(params_cls(), contexts=2), dt_ms=1.0)
+    two.learning = True
+    _trial(two, 0, 0.0)
+    two.copy_context(0, 1)
+    two.learning = False
+    assert np.array_equal(_trial(two, 1, 0.5), _trial(two, 0, 0.5))
+    (name, bank), = two.weights().items()
+    np.testing.assert_array_equal(bank[1], bank[0])
+    with pytest.raises(ValueError, match=r"\[0, 1\]"):
+        two.copy_context(2, 0)

@@ -159,3 +159,29 @@ def test_learning_in_one_context_leaves_the_other_sub_grids_weights():
     w = ctrl.gr_pk_weights
     assert torch.equal(w[:100], w0[:100])
     assert (w[100:] != w0[100:]).any(dim=1).sum() > 20
+
+
+def test_a_copied_label_drives_the_network_as_its_source_did():
+    """copy_context(0, 1) after learning in context 0: sub-grid 1's GR->PK rows are sub-grid 0's,
+    and on the same state-fibre spikes the network in context 1 gives the PK and DCN spikes it
+    gives in context 0 (the sub-grids are wired alike)."""
+    p = quiet(context_params())
+    ctrl = CerebellarController(p, seed=6)
+    w0 = ctrl.gr_pk_weights.clone()
+    ctrl.learning = True
+    run(ctrl, 1500, error=lambda n: np.sin(2 * np.pi * n / 300.0), spikes=False)
+    ctrl.learning = False
+    ctrl.copy_context(0, 1)
+    w = ctrl.gr_pk_weights
+    assert torch.equal(w[100:], w[:100]) and not torch.equal(w[:100], w0[:100])
+    state = np.random.default_rng(8).random((300, 80)) < 0.3
+    out = []
+    for label in (0, 1):
+        ctrl.reset()
+        ctrl.context = label
+        gr, dcn = drive(ctrl, 300, state)
+        out.append((gr[:, 100 * label : 100 * label + 100], dcn))
+    assert out[0][0].sum() > 500
+    assert np.array_equal(out[0][0], out[1][0]) and np.array_equal(out[0][1], out[1][1])
+    with pytest.raises(ValueError, match=r"\[0, 1\]"):
+        ctrl.copy_context(0, 2)

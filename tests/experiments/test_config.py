@@ -261,3 +261,17 @@ def test_a_learner_of_one_label_is_told_no_context(tmp_path):
         with pytest.raises(ConfigError) as err:
             load_config(_phased(tmp_path, f"{{name: x, controller: pd+ff, context: {bad}}}"))
         assert any(k == "phases.1.context" for _, k, _ in err.value.problems), err.value.problems
+
+
+@pytest.mark.parametrize("phase, message", [
+    ("{name: x, controller: pd+ff, context: 1, context_from: 1}", "must differ"),
+    ("{name: x, controller: pd+ff, context: 1, context_from: 2}", "adaptive_filter.contexts = 2"),
+    ("{name: x, controller: pd, context: 1, context_from: 0}", "controller 'pd'"),
+    ("{name: x, controller: pd+ff, context: 1, context_from: -1}", ">= 0 or null"),
+])
+def test_context_from_is_checked_naming_the_key(tmp_path, phase, message):
+    top = "feedforward: adaptive_filter\nadaptive_filter: {contexts: 2}\n"
+    with pytest.raises(ConfigError) as err:
+        load_config(_phased(tmp_path, phase, top=top))
+    assert [k for _, k, _ in err.value.problems] == ["phases.1.context_from"], err.value.problems
+    assert message in str(err.value)

@@ -345,3 +345,12 @@ def test_each_phase_tells_the_learner_its_context(tmp_path):
     np.testing.assert_array_equal(bank[0], weights("a", "a"))
     np.testing.assert_array_equal(bank[1], weights("b", "b"))
     assert np.abs(bank[1]).max() > 0
+
+    # context_from: label 1 starts from label 0's map, so the told run's phase b is the blind run's
+    told = run_experiment(cfg(2, [a, {**b, "context_from": 0}]), tmp_path / "from", "ctx")
+    blind = run_experiment(cfg(1, [a, b]), tmp_path / "blind", "ctx")
+    assert told["phases"]["b"]["rmse_deg"] == blind["phases"]["b"]["rmse_deg"]
+    assert told["phases"]["b"]["rmse_deg"] != both["phases"]["b"]["rmse_deg"]
+    bank = weights("from", "b")
+    np.testing.assert_array_equal(bank[0], weights("a", "a"))
+    np.testing.assert_array_equal(bank[1], weights("blind", "b"))
