@@ -10,7 +10,9 @@
 #       --set cerebellum.encoding.contexts=2 --set cerebellum.sizes.gr=200
 # (two granule sub-grids, one per label: cerebellum_snn/network.py), or --set feedforward=adaptive_filter
 # --set adaptive_filter.contexts=2 (a weight vector per label), or ilc / ilc.contexts=2 (a command each).
-# Both arms, every learner: configs/sweeps/protocol_context_signal.yaml.
+# Both arms, every learner: configs/sweeps/protocol_context_signal.yaml. With --set
+# phases.3.context_from=0 the loaded arm's label starts from the nominal arm's map
+# (configs/sweeps/protocol_context_from.yaml).
 # With the main job's PD the loaded arm's error is mostly the PD loop's limit cycle; the same
 # protocol on the stable PD loop of payload_stable_pd.yaml:
 #   python -m experiments.run configs/protocols/context_switch.yaml --set pd.kp=2.25e+6
