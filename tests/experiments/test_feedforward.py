@@ -287,3 +287,57 @@ def test_a_diverging_learner_is_reported_by_the_run(tmp_path, capsys):
     assert "warning: phase 'train' ended worse than it began" in out
     status, out, _ = _run([config, "--out", tmp_path / "good", "--set", "phases.1.trials=6"], capsys)
     assert status == 0 and "ended worse" not in out
+
+
+CONTEXTS = """\
+name: short_ctx_{ff}
+seed: 3
+trajectory: {{kind: sine, amplitude_deg: 20.0, frequency_hz: 1.0, duration_s: 0.5}}
+feedforward: {ff}
+cerebellum: {{sizes: {{gr: 200}}, encoding: {{contexts: 2}}}}
+adaptive_filter: {{contexts: 2}}
+ilc: {{contexts: 2}}
+recording: {{raster_window_s: 0.1}}
+phases:
+  - {{name: pd_baseline, controller: pd}}
+  - {{name: train,       controller: pd+ff, learning: true, trials: 2}}
+  - {{name: loaded,      controller: pd+ff, learning: true, trials: 3, context: 1, context_from: 0,
+     plant: {{arm: {{payload_mass_kg: 0.1}}}}}}
+  - {{name: back,        controller: pd+ff, learning: true, trials: 1}}
+"""
+
+
+@pytest.mark.parametrize("ff", LEARNERS)
+def test_a_run_of_two_labels_resumes_exactly_inside_the_told_phase(ff, tmp_path, capsys, monkeypatch):
+    """SIGINT during the second trial of the label-1 phase (after its context_from copy) and
+    resumed: metrics, traces and the saved maps of both labels as the run never stopped."""
+    from experiments import experiment
+    from experiments.rundir import RunDir
+
+    real = experiment.run_trial
+    calls = {"n": 0}
+
+    def run_trial(cfg, phase, arm, pd, learner, trial=0):
+        calls["n"] += 1
+        if calls["n"] == 5:  # pd_baseline, train x2, loaded 0, then during loaded trial 1
+            os.kill(os.getpid(), signal.SIGINT)
+        return real(cfg, phase, arm, pd, learner, trial=trial)
+
+    config = tmp_path / "ctx.yaml"
+    config.write_text(CONTEXTS.format(ff=ff))
+    monkeypatch.setattr(experiment, "run_trial", run_trial)
+    status, _, err = _run([config, "--out", tmp_path / "runs"], capsys)
+    assert status == 130, err
+    run_dir = _only_dir(tmp_path / "runs")
+    assert len(_metrics(run_dir)["phases"]["loaded"]["rmse_deg"]) == 1
+    monkeypatch.undo()
+    status, _, err = _run(["--resume", run_dir], capsys)
+    assert status == 0, err
+    status, _, err = _run([config, "--out", tmp_path / "ref"], capsys)
+    assert status == 0, err
+    ref = _only_dir(tmp_path / "ref")
+    _same_run(run_dir, ref)
+    a, b = RunDir(run_dir).read_weights(), RunDir(ref).read_weights()
+    for name, value in b["back"].items():
+        if isinstance(value, (torch.Tensor, np.ndarray)):
+            np.testing.assert_array_equal(np.asarray(a["back"][name]), np.asarray(value), err_msg=name)
