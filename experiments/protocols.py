@@ -115,8 +115,9 @@ def _block_problems(blocks: tuple[str, ...], phases: dict, order: list[str]) -> 
     return p
 
 
-def describe_reference(traj, plant) -> str:
-    """A short label of a reference on a plant: ``sine 0.5 Hz 20 deg``, ``+0.12 kg``."""
+def describe_reference(traj, plant, disturbance=None) -> str:
+    """A short label of a reference on a plant (under a disturbance): ``sine 0.5 Hz 20 deg``,
+    ``+0.12 kg``, ``step +2 N m``."""
     if traj.kind == "sine":
         text = f"sine {traj.frequency_hz:g} Hz {traj.amplitude_deg:g} deg"
     elif traj.kind == "step":
@@ -129,6 +130,8 @@ def describe_reference(traj, plant) -> str:
         text += f" offset {traj.offset_deg:g}"
     if plant.arm.payload_mass_kg:
         text += f", +{plant.arm.payload_mass_kg:g} kg"
+    if disturbance is not None and disturbance.active:
+        text += f", {disturbance.kind} {disturbance.torque_n_m:+g} N m"
     return text
 
 
@@ -146,11 +149,16 @@ def _first_at_or_below(values: list[float], limit: float | None) -> int | None:
 def _pd_on(cfg, metrics: dict, phase, key: str = "rmse_deg") -> float | None:
     """PD alone's last ``key`` (RMSE by default) on ``phase``'s reference and plant (a pd phase of
     the same world)."""
-    world = (cfg.trajectory_of(phase), cfg.plant_of(phase))
+    world = _world(cfg, phase)
     for ph in cfg.phases:
-        if ph.controller == "pd" and (cfg.trajectory_of(ph), cfg.plant_of(ph)) == world:
+        if ph.controller == "pd" and _world(cfg, ph) == world:
             return _last(metrics, ph.name, key)
     return None
+
+
+def _world(cfg, phase) -> tuple:
+    """What a phase runs on: its reference, its plant and its disturbance."""
+    return cfg.trajectory_of(phase), cfg.plant_of(phase), cfg.disturbance_of(phase)
 
 
 def _adaptation(cfg, metrics: dict) -> dict:
@@ -228,7 +236,7 @@ def _alternation(cfg, metrics: dict) -> dict:
     rows = []
     for name in cfg.protocol.blocks:
         ph = phases[name]
-        world = (cfg.trajectory_of(ph), cfg.plant_of(ph))
+        world = _world(cfg, ph)
         rmse = metrics["phases"].get(name, {}).get("rmse_deg", [])
         pd = _pd_on(cfg, metrics, ph)
         before = level.get(world)

@@ -253,6 +253,27 @@ phases:
     assert s["mean_switch_cost"] == pytest.approx(1.5)
 
 
+def test_alternation_worlds_differ_by_their_disturbance(tmp_path):
+    """Two loads that differ only in a constant torque are two worlds, each with its own PD alone
+    and its own level: the switch cost of plus_2 is over plus_1's last trial, not minus_1's."""
+    cfg = load_config(_write(tmp_path, """\
+protocol: {kind: alternation, blocks: [plus_1, minus_1, plus_2]}
+phases:
+  - {name: pd_plus, controller: pd, disturbance: &plus {kind: step, torque_n_m: 1.0, start_s: 0.0}}
+  - {name: pd_minus, controller: pd, disturbance: &minus {kind: step, torque_n_m: -1.0, start_s: 0.0}}
+  - {name: plus_1, controller: pd+ff, learning: true, trials: 2, disturbance: *plus}
+  - {name: minus_1, controller: pd+ff, learning: true, trials: 2, disturbance: *minus}
+  - {name: plus_2, controller: pd+ff, learning: true, trials: 2, disturbance: *plus}
+"""))
+    m = _phase_metrics({"pd_plus": [1.0], "pd_minus": [2.0], "plus_1": [0.9, 0.3], "minus_1": [0.8, 0.5],
+                        "plus_2": [0.6, 0.4]})
+    rows = {r["phase"]: r for r in protocol_summary(cfg, m)["blocks"]}
+    assert rows["plus_1"]["pd_rmse_deg"] == 1.0 and rows["minus_1"]["pd_rmse_deg"] == 2.0
+    assert rows["minus_1"]["switch_cost"] is None
+    assert rows["plus_2"]["switch_cost"] == pytest.approx(2.0)  # 0.6 / plus_1's 0.3
+    assert "step +1 N m" in rows["plus_1"]["world"] and "step -1 N m" in rows["minus_1"]["world"]
+
+
 @pytest.mark.parametrize("blocks, key, message", [
     ("[a]", "protocol.blocks:", "at least two"),
     ("[a, c]", "protocol.blocks.1:", "names no phase: 'c'"),
