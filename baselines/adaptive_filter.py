@@ -48,6 +48,10 @@ Context (``contexts`` K > 1): one weight vector per context label, ``u = w_k . p
 ``w_k`` learns, ``k`` the label in force (:attr:`AdaptiveFilter.context`, set per phase), as the
 SNN's context sub-grids give each label a granule population of its own
 (``cerebellum_snn.params.EncodingParams.contexts``); with one label the filter is told nothing.
+With ``context_shared`` a vector ``w_s`` shared by the labels is added, ``u = (w_s + w_k) . p``,
+and each of the two takes half of every update (as the SNN's shared sub-grid beside the label's,
+whose weights and rates the scaling rule halves), so that in one context the sum moves as a
+filter of one label would, and what one context teaches ``w_s`` carries into the others.
 
 Default ``rbf+filters``: the linear channels alone span ``sin`` and ``cos`` at the trajectory's
 frequency (any amplitude and phase of the fundamental, at every amplitude of the movement), and
@@ -125,6 +129,9 @@ class AdaptiveFilterParams:
     w_init_pa: float = 0.0  #: every initial weight [Pa]
     #: context labels, one weight vector each (1: no context signal; module docstring)
     contexts: int = 1
+    #: with contexts > 1, a weight vector shared by the labels beside each label's own: the command
+    #: is their sum, and each takes half of every update (module docstring)
+    context_shared: bool = False
 
     def __post_init__(self) -> None:
         problems: Problems = []
@@ -135,6 +142,9 @@ class AdaptiveFilterParams:
         check_non_negative(problems, "measured_weight", self.measured_weight, "-")
         check_choice(problems, "basis", self.basis, _BASES)
         check_contexts(problems, "contexts", self.contexts)
+        check_bool(problems, "context_shared", self.context_shared)
+        if self.context_shared is True and self.contexts == 1:
+            problems.append(("context_shared", "needs contexts > 1 (a weight vector shared by the context labels)"))
         if not (isinstance(self.rbf_grid, tuple) and len(self.rbf_grid) == 2
                 and all(isinstance(n, int) and not isinstance(n, bool) and n > 0 for n in self.rbf_grid)):
             problems.append(("rbf_grid", f"must be (angle, velocity), two integers > 0, got {self.rbf_grid!r}"))
@@ -236,7 +246,11 @@ class AdaptiveFilter:
         self._slices = (n_rbf, n_rbf + n_raw, n_rbf + n_raw + taus.size * n_channels)
         self.n_basis = self._slices[2] + (1 if p.bias else 0)  #: number of basis signals
         #: one weight vector per context label; ``_w`` is the row of the label in force
-        self._bank = np.full((p.contexts, self.n_basis), float(p.w_init_pa))
+        shared = p.contexts > 1 and p.context_shared
+        w_init = float(p.w_init_pa) / (2.0 if shared else 1.0)  # (the sum starts at w_init)
+        self._bank = np.full((p.contexts, self.n_basis), w_init)
+        #: the labels' shared vector (``context_shared``), else None
+        self._shared = np.full(self.n_basis, w_init) if shared else None
         self._context = 0
         self._w = self._bank[0]
         self._p = np.zeros(self.n_basis)
@@ -365,19 +379,25 @@ class AdaptiveFilter:
         self._e_in[0] = teaching_error
         e = self._io_delay.push(self._e_in)[0]
         eligible = self._eligibility.push(p)
+        shared = self._shared
         if self._learning:
-            w = self._w
-            w += (self.params.beta_pa_per_s * self.dt_ms * 1e-3 * e) * eligible
-            if self.params.w_max_pa is not None:
-                np.clip(w, -self.params.w_max_pa, self.params.w_max_pa, out=w)
-        self.command_pa = float(self._w @ p)
+            step = self.params.beta_pa_per_s * self.dt_ms * 1e-3 * e * (1.0 if shared is None else 0.5)
+            for w in (self._w,) if shared is None else (self._w, shared):
+                w += step * eligible
+                if self.params.w_max_pa is not None:
+                    np.clip(w, -self.params.w_max_pa, self.params.w_max_pa, out=w)
+        self.command_pa = float(self._w @ p) if shared is None else float(self._w @ p + shared @ p)
         return self.command_pa
 
     # ------------------------------------------------------------------ persistence
     def weights(self) -> dict[str, np.ndarray]:
         """``{"weights_pa": w}``, in the basis order of :attr:`basis_labels` [Pa]; with
-        ``contexts`` K > 1 a ``[K, n_basis]`` array, one row per label."""
-        return {"weights_pa": self._weights_out()}
+        ``contexts`` K > 1 a ``[K, n_basis]`` array, one row per label, and with
+        ``context_shared`` also ``"shared_weights_pa"``."""
+        out = {"weights_pa": self._weights_out()}
+        if self._shared is not None:
+            out["shared_weights_pa"] = self._shared.copy()
+        return out
 
     def _weights_out(self) -> np.ndarray:
         return self._bank[0].copy() if self.params.contexts == 1 else self._bank.copy()
@@ -397,6 +417,7 @@ class AdaptiveFilter:
         """Weights, low-pass states, delay lines, learning flag and last command (numpy arrays)."""
         return {
             "weights_pa": self._weights_out(),
+            **({} if self._shared is None else {"shared_weights_pa": self._shared.copy()}),
             "filter_state": self._filter_state.copy(),
             "delays": {"mf": self._mf_delay.state_dict(), "io": self._io_delay.state_dict(),
                        "eligibility": self._eligibility.state_dict()},
@@ -412,6 +433,11 @@ class AdaptiveFilter:
         if w.shape != expected or f.shape != self._filter_state.shape:
             raise ValueError(f"state has weights {w.shape} / filter state {f.shape}, expected "
                              f"{expected} / {self._filter_state.shape}")
+        if self._shared is not None:
+            shared = np.asarray(state["shared_weights_pa"], dtype=float)
+            if shared.shape != self._shared.shape:
+                raise ValueError(f"state has shared weights {shared.shape}, expected {self._shared.shape}")
+            self._shared[:] = shared
         self._bank[:] = w
         self._filter_state[:] = f
         self._mf_delay.load_state_dict(state["delays"]["mf"])

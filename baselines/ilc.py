@@ -39,7 +39,10 @@ never clears the command.
 
 Context (``contexts`` K > 1): one stored command per context label; a trial replays and updates
 the command of the label in force (:attr:`IterativeLearningController.context`, set per phase
-between trials), the way ILC is run per task. With one label ILC is told nothing. numpy only.
+between trials), the way ILC is run per task. With one label ILC is told nothing. With
+``context_shared`` a command shared by the labels is added: a trial plays ``u_s + u_k``, and the
+update of that sum (the equation above) is split in half between the two, so in one context the
+sum learns as ILC of one label would. numpy only.
 """
 
 from __future__ import annotations
@@ -84,6 +87,9 @@ class ILCParams:
     command_limit_pa: float | None = None  #: |u| clipped to this after Q [Pa]; None: no clip
     #: context labels, one stored command each (1: no context signal; module docstring)
     contexts: int = 1
+    #: with contexts > 1, a command shared by the labels beside each label's own: a trial plays
+    #: their sum, and each takes half of the update (module docstring)
+    context_shared: bool = False
 
     def __post_init__(self) -> None:
         problems: Problems = []
@@ -97,6 +103,10 @@ class ILCParams:
         check_optional_positive(problems, "q_cutoff_hz", self.q_cutoff_hz, "Hz", "no Q filter")
         check_optional_positive(problems, "command_limit_pa", self.command_limit_pa, "Pa", "no clip")
         check_contexts(problems, "contexts", self.contexts)
+        if not isinstance(self.context_shared, bool):
+            problems.append(("context_shared", f"must be true or false, got {self.context_shared!r}"))
+        elif self.context_shared and self.contexts == 1:
+            problems.append(("context_shared", "needs contexts > 1 (a command shared by the context labels)"))
         raise_if(problems)
 
 
@@ -155,6 +165,8 @@ class IterativeLearningController:
         self._lead = delay_steps(params.lead_ms, self.dt_ms, "lead_ms")
         self._steps = 0  # 0: not yet fixed by start_trial
         self._bank = np.zeros((params.contexts, 0))  #: one stored command per context label
+        #: the labels' shared command (``context_shared``), else None
+        self._shared = np.zeros(0) if params.contexts > 1 and params.context_shared else None
         self._context = 0
         self._command = self._bank[0]  #: the row of the label in force
         self._error = np.zeros(0)
@@ -234,6 +246,8 @@ class IterativeLearningController:
             self._steps = steps
             self._bank = np.zeros((self.params.contexts, steps))
             self._command = self._bank[self._context]
+            if self._shared is not None:
+                self._shared = np.zeros(steps)
             self._error = np.zeros(steps)
         elif steps != self._steps:
             raise ValueError(f"ILC stores a command of {self._steps} steps per trial, but this trial has {steps} "
@@ -270,7 +284,7 @@ class IterativeLearningController:
             raise ValueError(f"ILC step {k + 1} of a trial of {self._steps} steps: past the stored command")
         self._error[k] = feedback_pa if self.params.error == "pd_output" else desired[0] - measured[0]
         self._k = k + 1
-        return float(self._command[k])
+        return float(self._command[k]) if self._shared is None else float(self._command[k] + self._shared[k])
 
     def end_trial(self) -> None:
         """After the last step of a completed trial: diagnostics, then the update if learning.
@@ -294,9 +308,16 @@ class IterativeLearningController:
         if not self._learning:
             self.last_update_rms_pa = 0.0
             return
-        new = self.updated_command(self._command, e)
-        self.last_update_rms_pa = float(np.sqrt(np.mean((new - self._command) ** 2)))
-        self._command[:] = new
+        if self._shared is None:
+            new = self.updated_command(self._command, e)
+            self.last_update_rms_pa = float(np.sqrt(np.mean((new - self._command) ** 2)))
+            self._command[:] = new
+            return
+        played = self._command + self._shared
+        change = self.updated_command(played, e) - played
+        self.last_update_rms_pa = float(np.sqrt(np.mean(change ** 2)))
+        self._command += 0.5 * change
+        self._shared += 0.5 * change
 
     def updated_command(self, command: np.ndarray, error: np.ndarray) -> np.ndarray:
         """``Q[u + L_p e(k + l) + L_d de/dt(k + l)]``, clipped (module docstring); a pure function."""
@@ -316,7 +337,10 @@ class IterativeLearningController:
     def weights(self) -> dict[str, np.ndarray]:
         """``{"command_pa": u(k)}``, the stored command per tick [Pa] (empty before a trial); with
         ``contexts`` K > 1 a ``[K, steps]`` array, one row per label."""
-        return {"command_pa": self._commands_out()}
+        out = {"command_pa": self._commands_out()}
+        if self._shared is not None:
+            out["shared_command_pa"] = self._shared.copy()
+        return out
 
     def _commands_out(self) -> np.ndarray:
         return self._bank[0].copy() if self.params.contexts == 1 else self._bank.copy()
@@ -326,6 +350,7 @@ class IterativeLearningController:
         return {
             "steps": self._steps,
             "command_pa": self._commands_out(),
+            **({} if self._shared is None else {"shared_command_pa": self._shared.copy()}),
             "error": self._error.copy(),
             "k": self._k,
             "in_trial": self._in_trial,
@@ -345,6 +370,11 @@ class IterativeLearningController:
         if command.shape != shape or error.shape != (steps,):
             raise ValueError(f"ILC state: command {command.shape} and error {error.shape} must be {shape} and "
                              f"({steps},)")
+        if self._shared is not None:
+            shared = np.asarray(state["shared_command_pa"], dtype=float)
+            if shared.shape != (steps,):
+                raise ValueError(f"ILC state: shared command {shared.shape} must be ({steps},)")
+            self._shared = shared.copy()
         self._steps = steps
         self._bank = command.reshape(k, steps).copy()
         self._command = self._bank[self._context]

@@ -34,7 +34,7 @@ from cerebellum_snn.draws import DrawAhead
 from cerebellum_snn.encoding import MossyFibreEncoder, OliveEncoder, context_label
 from cerebellum_snn.engines import FusedEngine, make_engine
 from cerebellum_snn.fused_controller import CompiledStep
-from cerebellum_snn.network import LAYER_NAMES, build_network
+from cerebellum_snn.network import LAYER_NAMES, build_network, sub_grid_labels
 from cerebellum_snn.params import CerebellumParams, ParameterError
 from cerebellum_snn.runtime import RuntimeOptions
 
@@ -216,8 +216,7 @@ class CerebellarController:
         cell, in every grid copy): a new context starts from what a known one taught."""
         enc = self.params.encoding
         source, target = (context_label(label, enc.contexts) for label in (source, target))
-        cells = enc.gr_grid[0] * enc.gr_grid[1]
-        of_label = (torch.arange(self.params.sizes.gr) // cells) % enc.contexts
+        of_label = torch.from_numpy(sub_grid_labels(self.params))  # (the shared sub-grid, -1, is left)
         w = self.gr_pk_weights
         with torch.no_grad():
             w[of_label == target] = w[of_label == source]

@@ -34,7 +34,9 @@ Connections (``Network.connections`` keys; weights are voltage jumps per spike, 
   a n_v + b`` for label ``k``, wired alike to the state fibres; the ``context_fibres`` fibres of
   label ``k`` (after the state fibres) inhibit every cell of the other labels' sub-grids at
   ``-context_gate_weight * mf_gr_mv``, so only the sub-grid of the context in force fires and, its
-  own label's fibres not being wired to it, fires as the layer without contexts would.
+  own label's fibres not being wired to it, fires as the layer without contexts would. With
+  ``encoding.context_shared`` each copy's first sub-grid is shared: no context fibre reaches it,
+  and it fires in every context (``g = c (K + 1) n_a n_v + (k + 1) n_a n_v + ...`` for label k).
 - ``("gr", "pk")`` excitatory, dense and plastic, :class:`cerebellum_snn.learning.CerebellarSTDP`
   (the only plastic synapses, as in the paper), seeded initial weights
   ``w_init (1 + jitter U(-1, 1))``, clamped to ``[w_min, w_max]`` (``w_min`` 0 by default).
@@ -63,10 +65,10 @@ from bindsnet.network.topology import Connection
 
 from cerebellum_snn.learning import CerebellarSTDP
 from cerebellum_snn.params import CerebellumParams, LIFParams
-from cerebellum_snn.scaling import copy_pairs, grid_copies, mf_copies
+from cerebellum_snn.scaling import copy_pairs, grid_copies, mf_copies, sub_grids
 from cerebellum_snn.synapses import EventSumConnection
 
-__all__ = ["CerebellarNetwork", "build_network", "LAYER_NAMES", "partition_map"]
+__all__ = ["CerebellarNetwork", "build_network", "LAYER_NAMES", "partition_map", "sub_grid_labels"]
 
 #: layer names in the order they are added to the network
 LAYER_NAMES = ("mf", "io", "gr", "pk", "dcn")
@@ -110,6 +112,14 @@ def partition_map(n_fibres: int, n_bins: int) -> np.ndarray:
     return (np.arange(n_fibres) * n_bins) // n_fibres
 
 
+def sub_grid_labels(params: CerebellumParams) -> np.ndarray:
+    """The context label of each granule cell's sub-grid (``encoding.contexts`` > 1): 0 to K - 1,
+    or -1 for the shared sub-grid (``encoding.context_shared``), which fires in every context."""
+    enc = params.encoding
+    shared = 1 if sub_grids(enc) > enc.contexts else 0
+    return (np.arange(params.sizes.gr) // (enc.gr_grid[0] * enc.gr_grid[1])) % sub_grids(enc) - shared
+
+
 def _mf_gr_weights(params: CerebellumParams) -> torch.Tensor:
     sizes, enc, con = params.sizes, params.encoding, params.connectivity
     n = sizes.mf_per_variable
@@ -148,9 +158,9 @@ def _mf_gr_weights(params: CerebellumParams) -> torch.Tensor:
                     block, con.mf_gr_mv * enc.gr_1d_weight * scale, 0.0)
             start += n_bins
     else:  # k copies of the grid, each on its own pair of MF copies (cerebellum_snn.scaling)
-        n_ctx = enc.contexts  # each copy is one sub-grid per context label, on the copy's MF fibres
+        n_sub = sub_grids(enc)  # each copy: [a shared sub-grid,] one per context label, on the copy's MF fibres
         cell = np.arange(sizes.gr) % (n_a * n_v)  # the cell within its (sub-)grid
-        pairs = np.array(copy_pairs(n_copies)).repeat(n_a * n_v * n_ctx, axis=0)  # (angle, velocity) MF copy of each GR
+        pairs = np.array(copy_pairs(n_copies)).repeat(n_a * n_v * n_sub, axis=0)  # (angle, velocity) MF copy of each GR
         gr_angle = (pairs[:, 0], cell // n_v)
         gr_velocity = (pairs[:, 1], cell % n_v)
         fibre = np.arange(n)
@@ -167,10 +177,10 @@ def _mf_gr_weights(params: CerebellumParams) -> torch.Tensor:
             # a fibre drives a granule cell where both are of the same MF copy and the same bin
             block = (fibres[0][:, None] == grs[0][None, :]) & (fibres[1][:, None] == grs[1][None, :])
             w[group * n : (group + 1) * n] = np.where(block, con.mf_gr_mv * scale, 0.0)
-        if n_ctx > 1:  # label k's fibres inhibit every cell of the other labels' sub-grids
-            label = (np.arange(sizes.gr) // (n_a * n_v)) % n_ctx
-            fibre_label = np.repeat(np.arange(n_ctx), enc.context_fibres)
-            w[4 * n :] = np.where(fibre_label[:, None] != label[None, :],
+        if n_sub > 1:  # label k's fibres inhibit every cell of the other labels' sub-grids (not the shared one)
+            label = sub_grid_labels(params)
+            fibre_label = np.repeat(np.arange(enc.contexts), enc.context_fibres)
+            w[4 * n :] = np.where((fibre_label[:, None] != label[None, :]) & (label[None, :] >= 0),
                                   -con.mf_gr_mv * enc.context_gate_weight, 0.0)
     return torch.from_numpy(w)
 

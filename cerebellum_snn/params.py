@@ -305,6 +305,11 @@ class EncodingParams:
     #: Explicit context coding on mossy fibres as Luque et al. (2011, Int. J. Neural Syst. 21:385)
     contexts: int = 1
     context_fibres: int = 4  #: mossy fibres per context label (with contexts > 1)
+    #: with contexts > 1, each grid copy also has a sub-grid no context fibre reaches: it fires in
+    #: every context, so what one context teaches it carries into the others, and the label's own
+    #: sub-grid learns the difference (two active cells per point: the scaling rule halves the
+    #: GR->PK weights and learning rates, ``scaling.reference_active``)
+    context_shared: bool = False
     #: weight of a context fibre onto each granule cell of another label's sub-grid, in units of
     #: ``-mf_gr_mv`` (inhibitory): 4 fibres at 4 silence a cell whose four state fibres all fire at
     #: the maximum rate (tests/test_context.py) [-]
@@ -351,6 +356,10 @@ class EncodingParams:
             value = getattr(self, name)
             if not (isinstance(value, int) and not isinstance(value, bool) and value >= 1):
                 problems.append((name, f"must be an integer >= 1, got {value!r}"))
+        if not isinstance(self.context_shared, bool):
+            problems.append(("context_shared", f"must be true or false, got {self.context_shared!r}"))
+        elif self.context_shared and self.contexts == 1:
+            problems.append(("context_shared", "needs contexts > 1 (a sub-grid shared by the context labels)"))
         if self.contexts != 1 and isinstance(self.gr_1d, tuple) and any(self.gr_1d):
             problems.append(("contexts", f"must be 1 with one-dimensional granule cells (gr_1d {self.gr_1d!r}): "
                                          "the context sub-grids are copies of the grid"))

@@ -22,7 +22,11 @@ Purkinje cell, see what the reference layer's did:
 
 With ``encoding.contexts`` K > 1 a copy is K sub-grids of the grid, one per context label, on the
 same MF copies; only the sub-grid of the context in force fires, so one copy still has one active
-cell per point of the state space and the rule counts copies of K sub-grids.
+cell per point of the state space and the rule counts copies of K sub-grids. With
+``encoding.context_shared`` a copy has one more sub-grid, which fires in every context: two
+active cells per point per copy, so the GR->PK factor is ``reference_active / active``
+(``reference_active``, when set, the active cells the written values are for; else
+``reference_copies``).
 
 Not changed: the granule grid and its bins, every neuron, the olive, PK/IO/DCN counts (each PK
 cell's statistics above do not depend on how many PK cells there are), the decoder.
@@ -42,7 +46,7 @@ import dataclasses
 import math
 import typing
 
-__all__ = ["ScalingParams", "copies", "copy_pairs", "mf_copies", "resolve", "scale_factor"]
+__all__ = ["ScalingParams", "copies", "copy_pairs", "mf_copies", "resolve", "scale_factor", "sub_grids"]
 
 RULES = ("replicate", "none")
 
@@ -58,6 +62,10 @@ class ScalingParams:
     #: MF count are for (1: the shipped values, tuned for one grid); set to the built copies by
     #: :func:`resolve`, so resolved values resolve to themselves
     reference_copies: int = 1
+    #: granule cells active at a point of the state space that the written GR->PK weights and
+    #: learning rates are for, when that is not ``reference_copies`` (a layer with a shared context
+    #: sub-grid has two per copy: ``encoding.context_shared``); None: ``reference_copies``
+    reference_active: int | None = None
 
     def __post_init__(self) -> None:
         from cerebellum_snn.params import ParameterError  # the package's error type; no import cycle at load
@@ -68,6 +76,9 @@ class ScalingParams:
         value = self.reference_copies
         if not (isinstance(value, int) and not isinstance(value, bool) and value > 0):
             problems.append(("reference_copies", f"must be an integer > 0 copies, got {value!r}"))
+        value = self.reference_active
+        if not (value is None or (isinstance(value, int) and not isinstance(value, bool) and value > 0)):
+            problems.append(("reference_active", f"must be null or an integer > 0 cells, got {value!r}"))
         if problems:
             raise ParameterError(problems)
 
@@ -95,10 +106,18 @@ def copies(gr: int, gr_grid: tuple[int, ...], contexts: int = 1) -> int:
     return max(gr // cells, 1) if cells > 0 else 1
 
 
+def sub_grids(encoding) -> int:
+    """Sub-grids in one granule grid copy: one per context label (``encoding.contexts``), and
+    one shared by them with ``encoding.context_shared``; 1 without context labels."""
+    if encoding.contexts <= 1:
+        return 1
+    return encoding.contexts + (1 if encoding.context_shared else 0)
+
+
 def grid_copies(sizes, encoding) -> int:
     """The granule grid copies the network is built with: 1 with one-dimensional cells
     (``encoding.gr_1d``, which the rule does not replicate), else :func:`copies`."""
-    return 1 if any(encoding.gr_1d) else copies(sizes.gr, encoding.gr_grid, encoding.contexts)
+    return 1 if any(encoding.gr_1d) else copies(sizes.gr, encoding.gr_grid, sub_grids(encoding))
 
 
 def scale_factor(reference_copies: int, n_copies: int) -> float:
@@ -123,7 +142,10 @@ def resolve(sizes, learning, connectivity, encoding, scaling) -> tuple[dict, lis
     """
     n_a, n_v = encoding.gr_grid
     contexts = encoding.contexts
-    cells = n_a * n_v * contexts  # one copy: a sub-grid per context label, one of them active at a time
+    n_sub = sub_grids(encoding)
+    cells = n_a * n_v * n_sub  # one copy: a sub-grid per context label (one active at a time), and a shared one
+    labels = (f" x ({contexts} context labels + 1 shared)" if n_sub > contexts
+              else f" x {contexts} context labels" if contexts > 1 else "")
     n_1d = sum(encoding.gr_1d)
     if n_1d:  # one-dimensional cells after the grid: one copy, never replicated
         if cells + n_1d != sizes.gr:
@@ -134,29 +156,29 @@ def resolve(sizes, learning, connectivity, encoding, scaling) -> tuple[dict, lis
         return {}, _grid_problems(sizes, encoding, 1)
     if scaling.rule != "replicate":
         if cells != sizes.gr:
-            labels = f" x {contexts} context labels" if contexts > 1 else ""
             return {}, [("encoding.gr_grid", f"product must equal sizes.gr ({sizes.gr}) with scaling.rule: none, "
                                              f"got {n_a} x {n_v}{labels} = {cells}")]
         return {}, _grid_problems(sizes, encoding, 1)
     if sizes.gr % cells:
-        grid = f"{n_a} x {n_v}" + (f" x {contexts} context labels" if contexts > 1 else "")
-        return {}, [("sizes.gr", f"must be a whole number of granule grids of {grid} = {cells} cells under "
-                                 f"scaling.rule: replicate (copies of the grid), got {sizes.gr}; give a multiple of "
-                                 f"{cells}, or encoding.gr_grid with n_a x n_v = sizes.gr"
-                                 + (" / encoding.contexts" if contexts > 1 else ""))]
+        return {}, [("sizes.gr", f"must be a whole number of granule grids of {n_a} x {n_v}{labels} = {cells} cells "
+                                 f"under scaling.rule: replicate (copies of the grid), got {sizes.gr}; give a multiple "
+                                 f"of {cells}, or encoding.gr_grid with n_a x n_v = sizes.gr"
+                                 + (f" / {n_sub} sub-grids" if n_sub > 1 else ""))]
     k, k0 = sizes.gr // cells, scaling.reference_copies
+    # cells active at a point: one per copy, two with a shared context sub-grid beside the label's
+    active, active0 = k * (2 if n_sub > contexts else 1), scaling.reference_active or k0
     r, r0 = mf_copies(k), mf_copies(k0)
-    if k == k0:
+    if k == k0 and active == active0:
         return {}, _grid_problems(sizes, encoding, k)
-    if sizes.mf % (4 * r0):
+    if k != k0 and sizes.mf % (4 * r0):
         return {}, [("sizes.mf", f"must be a multiple of 4 x {r0} (the {r0} mossy-fibre copies of "
                                  f"scaling.reference_copies = {k0}), got {sizes.mf}")]
-    s = scale_factor(k0, k)
+    s = scale_factor(active0, active)
     out = {
         "sizes": dataclasses.replace(sizes, mf=sizes.mf // r0 * r),
         "learning": dataclasses.replace(learning, w_init=learning.w_init * s, w_min=learning.w_min * s,
                                         w_max=learning.w_max * s, nu0=learning.nu0 * s, nu1=learning.nu1 * s),
         "connectivity": dataclasses.replace(connectivity, mf_dcn_mv=connectivity.mf_dcn_mv * r0 / r),
-        "scaling": dataclasses.replace(scaling, reference_copies=k),
+        "scaling": dataclasses.replace(scaling, reference_copies=k, reference_active=None if active == k else active),
     }
     return out, _grid_problems(out["sizes"], encoding, k)

@@ -152,3 +152,29 @@ def test_a_copied_label_commands_as_its_source(cls, params_cls):
     np.testing.assert_array_equal(bank[1], bank[0])
     with pytest.raises(ValueError, match=r"\[0, 1\]"):
         two.copy_context(2, 0)
+
+
+@pytest.mark.parametrize("cls, params_cls", LEARNERS)
+def test_a_shared_part_learns_as_one_learner_in_one_context_and_carries_half_over(cls, params_cls):
+    """context_shared: in context 0 alone the commands are a one-label learner's (the two halves
+    of each update add up to its update); label 1, never trained, then commands the shared half,
+    exactly half of what label 0 learned."""
+    import dataclasses
+
+    shared = cls(dataclasses.replace(params_cls(), contexts=2, context_shared=True), dt_ms=1.0)
+    alone = cls(params_cls(), dt_ms=1.0)
+    for learner in (shared, alone):
+        learner.learning = True
+    for phase in (0.0, 0.7, 1.4):
+        np.testing.assert_allclose(_trial(shared, 0, phase), _trial(alone, 0, phase), rtol=1e-9, atol=1e-6)
+    shared.learning = alone.learning = False
+    u0 = _trial(shared, 0, 0.3)
+    u1 = _trial(shared, 1, 0.3)
+    assert np.abs(u0).max() > 100.0
+    np.testing.assert_allclose(u1, 0.5 * u0, rtol=1e-9, atol=1e-6)
+    fresh = cls(dataclasses.replace(params_cls(), contexts=2, context_shared=True), dt_ms=1.0)
+    fresh.load_state_dict(shared.state_dict())
+    for name, value in shared.weights().items():
+        np.testing.assert_array_equal(fresh.weights()[name], value)
+    with pytest.raises(Exception, match="context_shared"):
+        params_cls(context_shared=True)

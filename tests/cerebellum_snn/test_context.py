@@ -185,3 +185,37 @@ def test_a_copied_label_drives_the_network_as_its_source_did():
     assert np.array_equal(out[0][0], out[1][0]) and np.array_equal(out[0][1], out[1][1])
     with pytest.raises(ValueError, match=r"\[0, 1\]"):
         ctrl.copy_context(0, 2)
+
+
+def test_a_shared_sub_grid_fires_in_every_context_and_halves_the_weights():
+    """context_shared: the first sub-grid of a copy has no context input, so it fires in both
+    contexts as the plain layer does, while the label sub-grids are gated. Two cells are active
+    at a point, so the rule halves GR->PK weights and rates (reference_active 2), the resolved
+    values resolve to themselves, and copy_context leaves the shared rows alone."""
+    from cerebellum_snn.scaling import resolve
+
+    p = quiet(context_params(gr=300, context_shared=True))
+    ref = CerebellumParams()
+    assert p.learning.w_max == pytest.approx(ref.learning.w_max / 2) and p.learning.nu1 == pytest.approx(
+        ref.learning.nu1 / 2)
+    assert p.scaling.reference_active == 2 and p.sizes.mf == 80
+    assert resolve(p.sizes, p.learning, p.connectivity, p.encoding, p.scaling)[0] == {}
+    state = np.ones((200, 80), dtype=bool)
+    plain = CerebellarController(quiet(CerebellumParams()), seed=1)
+    gr_p, _ = drive(plain, 200, state)
+    for label in (0, 1):
+        ctrl = CerebellarController(p, seed=1)
+        ctrl.context = label
+        gr, _ = drive(ctrl, 200, state)
+        own = slice(100 * (label + 1), 100 * (label + 2))
+        other = slice(100 * (2 - label), 100 * (3 - label))
+        assert np.array_equal(gr[:, :100], gr_p) and np.array_equal(gr[:, own], gr_p)
+        assert gr[:, other].sum() == 0
+    w = ctrl.gr_pk_weights
+    with torch.no_grad():
+        w[200:] = 0.5
+    before = w[:100].clone()
+    ctrl.copy_context(1, 0)
+    assert torch.equal(w[:100], before) and torch.equal(w[100:200], w[200:])
+    with pytest.raises(ParameterError, match="context_shared"):
+        EncodingParams(context_shared=True)
