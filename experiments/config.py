@@ -24,25 +24,18 @@ from cerebellum_snn.params import CerebellumParams
 from cerebellum_snn.runtime import RuntimeOptions
 from plant import Disturbance, PDParams, PlantParams
 from plant.disturbance import disturbance_problems
-from plant.errors import ParameterError, check_non_negative, check_positive
+from plant.errors import check_non_negative, check_positive
 from plant.system import tick_problems
 from plant.trajectory import Trajectory
 
+from .phase import MAX_NAME, Phase, _default_phases, _raise_if, _short
 from .protocols import Protocol, protocol_problems
 
-Controller = Literal["pd", "pd+ff", "ff"]
 #: the feed-forward learners: the spiking cerebellum and the two yardsticks of :mod:`baselines`
 Feedforward = Literal["snn", "adaptive_filter", "ilc"]
 
 DT_MS_RANGE = (1e-3, 10.0)  #: [ms] the allowed tick
-MAX_NAME = 100  #: longest experiment or phase name [characters]
-MAX_TRIALS = 1_000_000  #: most trials in one phase (metrics.json holds every trial's numbers)
 _NAME_RE = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.\-]*")
-
-
-def _raise_if(problems: list[tuple[str, str]]) -> None:
-    if problems:
-        raise ParameterError(problems)
 
 
 @dataclass(frozen=True)
@@ -67,95 +60,6 @@ class Teaching:
         check_positive(p, "error_scale_deg", self.error_scale_deg, "deg")
         check_positive(p, "pd_output_scale_pa", self.pd_output_scale_pa, "Pa")
         _raise_if(p)
-
-
-@dataclass(frozen=True)
-class Phase:
-    """A block of trials with one controller mode, learning on or off.
-
-    ``reset_cerebellum``: at the start of every trial the cerebellum's state (membrane
-    potentials, refractory counters, rule traces, delay lines, decoder filter; never the weights)
-    is reset, as the plant and the PD always are. False: it carries over from the end of the
-    controller's previous trial (in this phase or an earlier one), as a cerebellum that keeps
-    running while the arm is put back at rest.
-
-    ``trajectory``, ``plant``, ``disturbance``: the world of this phase alone, when it differs
-    from the top-level one (a payload for a block of trials, a reference never trained on, a
-    torque pulse). In the YAML a phase writes only the keys it changes (``plant: {arm:
-    {payload_mass_kg: 0.12}}``); the loader merges them over the top-level blocks
-    (:func:`experiments.configfile.config_from_dict`), so here, and in the resolved config, they
-    are whole blocks; None: the top-level one. The learner's structure is the same in every phase.
-
-    ``references``: the trials cycle through these references (trial i runs ``references[i % n]``;
-    mixed training), each written as a partial block over the phase's ``trajectory``; None: every
-    trial runs the phase's one reference. They must all have the same ``duration_s``.
-
-    ``restart_learner``: before the phase's first trial the learner goes back to its state at the
-    start of the run (its initial weights, a fresh learner trained from scratch, e.g. the
-    payload protocol's reference of what 40 trials from scratch reach on the loaded arm).
-
-    ``context``: the context label of the phase's trials (which arm, which task), told to the
-    learner when it has more than one label (``cerebellum.encoding.contexts``,
-    ``adaptive_filter.contexts``, ``ilc.contexts``: :meth:`Config.context_of`); with one label
-    the learner is told nothing, so the same phases run with and without a context signal.
-
-    ``context_from``: before the phase's first trial, the learner's map for the phase's label
-    is set to its map for this label (a new context starting from what a known one taught:
-    ``copy_context``); None: it starts where that label last was. Ignored, as the labels are, by
-    a learner of one label.
-    """
-
-    name: str
-    controller: Controller
-    learning: bool = False
-    trials: int = 1
-    reset_cerebellum: bool = True
-    trajectory: Trajectory | None = None
-    plant: PlantParams | None = None
-    disturbance: Disturbance | None = None
-    references: tuple[Trajectory, ...] | None = None
-    restart_learner: bool = False
-    context: int = 0
-    context_from: int | None = None
-
-    def __post_init__(self):
-        p = []
-        if self.context_from is not None and not (isinstance(self.context_from, int)
-                                                  and not isinstance(self.context_from, bool)
-                                                  and self.context_from >= 0):
-            p.append(("context_from", f"must be an integer label >= 0 or null, got {self.context_from!r}"))
-        elif self.context_from is not None and self.context_from == self.context:
-            p.append(("context_from", f"must differ from the phase's context ({self.context}): a label copied onto "
-                                      "itself changes nothing"))
-        if self.context_from is not None and self.controller == "pd":
-            p.append(("context_from", "must be null with controller 'pd' (the cerebellum does not run)"))
-        if not (isinstance(self.context, int) and not isinstance(self.context, bool) and self.context >= 0):
-            p.append(("context", f"must be an integer label >= 0, got {self.context!r}"))
-        if self.references is not None and not self.references:
-            p.append(("references", "must list at least one reference (or be left out: every trial runs the "
-                                    "phase's trajectory)"))
-        if self.restart_learner and self.controller == "pd":
-            p.append(("restart_learner", "must be false with controller 'pd' (the cerebellum does not run)"))
-        if not (0 < len(self.name) <= MAX_NAME and self.name.replace("_", "").replace("-", "").isalnum()
-                and self.name.isascii()):
-            p.append(("name", f"must be a name of 1 to {MAX_NAME} letters, digits, '_' or '-', "
-                              f"got {_short(self.name)}"))
-        if not 1 <= self.trials <= MAX_TRIALS:
-            p.append(("trials", f"must be in [1, {MAX_TRIALS}], got {self.trials}"))
-        if self.learning and self.controller == "pd":
-            p.append(("learning", "must be false with controller 'pd' (the cerebellum does not run)"))
-        if not self.reset_cerebellum and self.controller == "pd":
-            p.append(("reset_cerebellum", "must be true with controller 'pd' (the cerebellum does not run)"))
-        _raise_if(p)
-
-
-def _default_phases() -> tuple[Phase, ...]:
-    return (
-        Phase("pd_baseline", "pd", False, 1),
-        Phase("train", "pd+ff", True, 30),
-        Phase("test_pd_ff", "pd+ff", False, 1),
-        Phase("test_ff", "ff", False, 1),
-    )
 
 
 @dataclass(frozen=True)
@@ -410,7 +314,3 @@ class Config:
 
 def _is_whole(x: float) -> bool:
     return abs(x - round(x)) < 1e-6 and round(x) >= 1
-
-
-def _short(text: str) -> str:
-    return repr(text) if len(text) <= 80 else repr(text[:77]) + "..."
