@@ -155,7 +155,7 @@ def _undisturbed_twin(cfg: Config, phase, arm, pd, learner, trial: int):
     """For a disturbed phase: the same trial without the disturbance, run first from the same
     learner state (its weights, internal state and random streams), which is then put back, so the
     disturbed trial differs from its twin by the torque alone. None for an undisturbed phase."""
-    if not cfg.disturbance_of(phase).active:
+    if not cfg.disturbance_of(phase).active or not phase.undisturbed_twin:
         return None
     runs_learner = phase.controller != "pd"
     saved = learner.state_dict() if runs_learner else None

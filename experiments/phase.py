@@ -65,6 +65,11 @@ class Phase:
     is set to its map for this label (a new context starting from what a known one taught:
     ``copy_context``); None: it starts where that label last was. Ignored, as the labels are, by
     a learner of one label.
+
+    ``undisturbed_twin``: a disturbed trial is first run without its torque from the same learner
+    state, which is then put back (the disturbance metrics, peak deviation and recovery, are
+    against it); false: no twin, no disturbance metrics, the same trial otherwise (a load on from
+    t = 0, where they measure nothing, at a little over half the cost).
     """
 
     name: str
@@ -79,9 +84,12 @@ class Phase:
     restart_learner: bool = False
     context: int = 0
     context_from: int | None = None
+    undisturbed_twin: bool = True
 
     def __post_init__(self):
         p = []
+        if not isinstance(self.undisturbed_twin, bool):
+            p.append(("undisturbed_twin", f"must be true or false, got {self.undisturbed_twin!r}"))
         if self.context_from is not None and not (isinstance(self.context_from, int)
                                                   and not isinstance(self.context_from, bool)
                                                   and self.context_from >= 0):

@@ -82,6 +82,10 @@ def protocol_problems(cfg) -> list[tuple[str, str]]:
         p.append(("protocol.blocks", f"names the blocks of the alternation protocol, not of {proto.kind!r}"))
     if proto.kind == "alternation":
         p += _block_problems(proto.blocks, phases, [ph.name for ph in cfg.phases])
+    if proto.kind == "disturbance":
+        p += [(f"phases.{i}.undisturbed_twin", "must be true under the disturbance protocol: its peak deviation "
+                                               "and recovery are measured against the undisturbed twin")
+              for i, ph in enumerate(cfg.phases) if cfg.disturbance_of(ph).active and not ph.undisturbed_twin]
     if proto.kind != "adaptation":
         return p + [(f"protocol.{r}", f"names a phase of the adaptation protocol, not of {proto.kind!r}")
                     for r in ROLES if getattr(proto, r)]

@@ -12,8 +12,8 @@
 #   python -m experiments.run configs/protocols/context_switch_torque.yaml \
 #       --set cerebellum.encoding.contexts=3 --set cerebellum.sizes.gr=300
 # (adaptive_filter.contexts=3 / ilc.contexts=3 for the yardsticks); both arms, every learner:
-# configs/sweeps/protocol_context_torque.yaml. Each loaded trial also runs an undisturbed twin
-# (the disturbance metrics), so this protocol costs about 1.7 times context_switch.yaml.
+# configs/sweeps/protocol_context_torque.yaml. The loaded phases run no undisturbed twin
+# (undisturbed_twin: false): a load on from t = 0 has no response to a disturbance to measure.
 name: context_switch_torque
 seed: 0
 dt_ms: 1.0
@@ -29,12 +29,14 @@ ilc: {error: pd_output, gain_p: 0.2, lead_ms: 20.0, q_cutoff_hz: 20.0}
 protocol: {kind: alternation, blocks: [train, plus_1, minus_1, plus_2, minus_2, plus_3, minus_3]}
 phases:
   - {name: pd_nominal, controller: pd}
-  - {name: pd_plus,    controller: pd,    context: 1, disturbance: &plus {kind: step, torque_n_m: 2.0, start_s: 0.0}}
-  - {name: pd_minus,   controller: pd,    context: 2, disturbance: &minus {kind: step, torque_n_m: -2.0, start_s: 0.0}}
+  - {name: pd_plus,    controller: pd,    context: 1, undisturbed_twin: false,
+                  disturbance: &plus {kind: step, torque_n_m: 2.0, start_s: 0.0}}
+  - {name: pd_minus,   controller: pd,    context: 2, undisturbed_twin: false,
+                  disturbance: &minus {kind: step, torque_n_m: -2.0, start_s: 0.0}}
   - {name: train,      controller: pd+ff, learning: true, trials: 40}
-  - {name: plus_1,     controller: pd+ff, learning: true, trials: 15, context: 1, disturbance: *plus}
-  - {name: minus_1,    controller: pd+ff, learning: true, trials: 15, context: 2, disturbance: *minus}
-  - {name: plus_2,     controller: pd+ff, learning: true, trials: 15, context: 1, disturbance: *plus}
-  - {name: minus_2,    controller: pd+ff, learning: true, trials: 15, context: 2, disturbance: *minus}
-  - {name: plus_3,     controller: pd+ff, learning: true, trials: 15, context: 1, disturbance: *plus}
-  - {name: minus_3,    controller: pd+ff, learning: true, trials: 15, context: 2, disturbance: *minus}
+  - {name: plus_1,     controller: pd+ff, learning: true, trials: 15, context: 1, undisturbed_twin: false, disturbance: *plus}
+  - {name: minus_1,    controller: pd+ff, learning: true, trials: 15, context: 2, undisturbed_twin: false, disturbance: *minus}
+  - {name: plus_2,     controller: pd+ff, learning: true, trials: 15, context: 1, undisturbed_twin: false, disturbance: *plus}
+  - {name: minus_2,    controller: pd+ff, learning: true, trials: 15, context: 2, undisturbed_twin: false, disturbance: *minus}
+  - {name: plus_3,     controller: pd+ff, learning: true, trials: 15, context: 1, undisturbed_twin: false, disturbance: *plus}
+  - {name: minus_3,    controller: pd+ff, learning: true, trials: 15, context: 2, undisturbed_twin: false, disturbance: *minus}

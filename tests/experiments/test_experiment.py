@@ -354,3 +354,23 @@ def test_each_phase_tells_the_learner_its_context(tmp_path):
     bank = weights("from", "b")
     np.testing.assert_array_equal(bank[0], weights("a", "a"))
     np.testing.assert_array_equal(bank[1], weights("blind", "b"))
+
+
+def test_a_phase_without_its_undisturbed_twin_runs_the_same_trials(tmp_path):
+    """undisturbed_twin: false leaves out the twin and the disturbance metrics, and nothing else:
+    the SNN's disturbed trials (learning on, so every random stream and weight counts) give the
+    same RMSEs as with the twin, which is run first and then undone."""
+    from experiments.configfile import config_from_dict
+    from experiments.experiment import run_experiment
+
+    def cfg(twin):
+        load = {"kind": "step", "torque_n_m": 1.0, "start_s": 0.0}
+        return config_from_dict({
+            "trajectory": {"amplitude_deg": 20.0, "frequency_hz": 1.0, "duration_s": 0.5},
+            "phases": [{"name": "train", "controller": "pd+ff", "learning": True, "trials": 2},
+                       {"name": "load", "controller": "pd+ff", "learning": True, "trials": 2, "disturbance": load,
+                        "undisturbed_twin": twin}]}, "twin")
+    with_twin = run_experiment(cfg(True), tmp_path / "with", "twin")
+    without = run_experiment(cfg(False), tmp_path / "without", "twin")
+    assert with_twin["phases"]["load"]["rmse_deg"] == without["phases"]["load"]["rmse_deg"]
+    assert "peak_deviation_deg" in with_twin["phases"]["load"] and "peak_deviation_deg" not in without["phases"]["load"]

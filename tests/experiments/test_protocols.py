@@ -432,3 +432,14 @@ phases:
     assert protocol_report.main([str(tmp_path / "runs"), "--wide"]) == 0
     report = capsys.readouterr().out
     assert "off_1 (sine 1 Hz 20 deg): switch cost" in report and "mean switch cost" in report
+
+
+def test_the_disturbance_protocol_needs_its_twins(tmp_path, capsys):
+    path = _write(tmp_path, """\
+protocol: {kind: disturbance}
+phases:
+  - {name: pd_pulse, controller: pd, undisturbed_twin: false,
+     disturbance: {kind: pulse, torque_n_m: 1.0, start_s: 0.1, duration_s: 0.1}}
+""")
+    status, _, err = _run([path, "--out", tmp_path / "runs"], capsys)
+    assert status == 2 and "phases.0.undisturbed_twin" in err, err
