@@ -68,19 +68,18 @@ import typing
 
 import numpy as np
 
+from baselines.contexts import ContextBank, context_problems
 from baselines.delay import DelayLine, delay_problem, delay_steps
 from baselines.validation import (
     Problems,
     check_bool,
     check_choice,
-    check_contexts,
     check_dt,
     check_finite,
     check_non_negative,
     check_optional_positive,
     check_positive,
     check_range,
-    context_label,
     is_number,
     raise_if,
 )
@@ -141,10 +140,7 @@ class AdaptiveFilterParams:
             check_non_negative(problems, "eligibility_delay_ms", self.eligibility_delay_ms, "ms")
         check_non_negative(problems, "measured_weight", self.measured_weight, "-")
         check_choice(problems, "basis", self.basis, _BASES)
-        check_contexts(problems, "contexts", self.contexts)
-        check_bool(problems, "context_shared", self.context_shared)
-        if self.context_shared is True and self.contexts == 1:
-            problems.append(("context_shared", "needs contexts > 1 (a weight vector shared by the context labels)"))
+        context_problems(problems, self.contexts, self.context_shared, "a weight vector")
         if not (isinstance(self.rbf_grid, tuple) and len(self.rbf_grid) == 2
                 and all(isinstance(n, int) and not isinstance(n, bool) and n > 0 for n in self.rbf_grid)):
             problems.append(("rbf_grid", f"must be (angle, velocity), two integers > 0, got {self.rbf_grid!r}"))
@@ -245,14 +241,10 @@ class AdaptiveFilter:
         n_raw = n_channels if (self._use_filters and p.filter_include_raw) else 0
         self._slices = (n_rbf, n_rbf + n_raw, n_rbf + n_raw + taus.size * n_channels)
         self.n_basis = self._slices[2] + (1 if p.bias else 0)  #: number of basis signals
-        #: one weight vector per context label; ``_w`` is the row of the label in force
+        #: the weight vector of each context label (and the one they share, with context_shared)
         shared = p.contexts > 1 and p.context_shared
         w_init = float(p.w_init_pa) / (2.0 if shared else 1.0)  # (the sum starts at w_init)
-        self._bank = np.full((p.contexts, self.n_basis), w_init)
-        #: the labels' shared vector (``context_shared``), else None
-        self._shared = np.full(self.n_basis, w_init) if shared else None
-        self._context = 0
-        self._w = self._bank[0]
+        self._bank = ContextBank(p.contexts, shared, self.n_basis, w_init)
         self._p = np.zeros(self.n_basis)
         self._grid = self._p[:n_rbf].reshape(p.rbf_grid if n_rbf else (0, 0))
         if p.bias:
@@ -289,17 +281,15 @@ class AdaptiveFilter:
     def context(self) -> int:
         """The context label in force: whose weight vector commands and learns (always 0 with
         ``contexts: 1``). Set per phase by the experiment loop; ``ValueError`` outside the labels."""
-        return self._context
+        return self._bank.label
 
     @context.setter
     def context(self, label: int) -> None:
-        self._context = context_label(label, self.params.contexts)
-        self._w = self._bank[self._context]
+        self._bank.select(label)
 
     def copy_context(self, source: int, target: int) -> None:
         """Label ``target``'s weight vector becomes a copy of label ``source``'s."""
-        source, target = (context_label(x, self.params.contexts) for x in (source, target))
-        self._bank[target] = self._bank[source]
+        self._bank.copy(source, target)
 
     def start_trial(self, steps: int) -> None:
         """Nothing to prepare (the filter has no trial-length state); checks ``steps`` > 0."""
@@ -316,7 +306,7 @@ class AdaptiveFilter:
 
     def state_summary(self) -> str:
         """One line on the state, for an error message about a non-finite command."""
-        w = self._w
+        w = self._bank.active
         return (f"adaptive filter: weights finite: {bool(np.isfinite(w).all())}, "
                 f"max |w| {float(np.max(np.abs(w))) if w.size else 0.0:.6g} Pa")
 
@@ -379,14 +369,15 @@ class AdaptiveFilter:
         self._e_in[0] = teaching_error
         e = self._io_delay.push(self._e_in)[0]
         eligible = self._eligibility.push(p)
-        shared = self._shared
+        bank = self._bank
         if self._learning:
-            step = self.params.beta_pa_per_s * self.dt_ms * 1e-3 * e * (1.0 if shared is None else 0.5)
-            for w in (self._w,) if shared is None else (self._w, shared):
+            step = self.params.beta_pa_per_s * self.dt_ms * 1e-3 * e * (1.0 if bank.shared is None else 0.5)
+            for w in (bank.active,) if bank.shared is None else (bank.active, bank.shared):
                 w += step * eligible
                 if self.params.w_max_pa is not None:
                     np.clip(w, -self.params.w_max_pa, self.params.w_max_pa, out=w)
-        self.command_pa = float(self._w @ p) if shared is None else float(self._w @ p + shared @ p)
+        w = bank.active
+        self.command_pa = float(w @ p) if bank.shared is None else float(w @ p + bank.shared @ p)
         return self.command_pa
 
     # ------------------------------------------------------------------ persistence
@@ -394,13 +385,7 @@ class AdaptiveFilter:
         """``{"weights_pa": w}``, in the basis order of :attr:`basis_labels` [Pa]; with
         ``contexts`` K > 1 a ``[K, n_basis]`` array, one row per label, and with
         ``context_shared`` also ``"shared_weights_pa"``."""
-        out = {"weights_pa": self._weights_out()}
-        if self._shared is not None:
-            out["shared_weights_pa"] = self._shared.copy()
-        return out
-
-    def _weights_out(self) -> np.ndarray:
-        return self._bank[0].copy() if self.params.contexts == 1 else self._bank.copy()
+        return self._bank.state("weights_pa", "shared_weights_pa")
 
     @property
     def basis_labels(self) -> tuple[str, ...]:
@@ -416,8 +401,7 @@ class AdaptiveFilter:
     def state_dict(self) -> dict:
         """Weights, low-pass states, delay lines, learning flag and last command (numpy arrays)."""
         return {
-            "weights_pa": self._weights_out(),
-            **({} if self._shared is None else {"shared_weights_pa": self._shared.copy()}),
+            **self._bank.state("weights_pa", "shared_weights_pa"),
             "filter_state": self._filter_state.copy(),
             "delays": {"mf": self._mf_delay.state_dict(), "io": self._io_delay.state_dict(),
                        "eligibility": self._eligibility.state_dict()},
@@ -427,18 +411,13 @@ class AdaptiveFilter:
 
     def load_state_dict(self, state: dict) -> None:
         """Restore :meth:`state_dict` output exactly; ``ValueError`` if a shape differs."""
-        w = np.asarray(state["weights_pa"], dtype=float)
         f = np.asarray(state["filter_state"], dtype=float)
-        expected = self._bank.shape if self.params.contexts > 1 else self._bank[0].shape
-        if w.shape != expected or f.shape != self._filter_state.shape:
-            raise ValueError(f"state has weights {w.shape} / filter state {f.shape}, expected "
-                             f"{expected} / {self._filter_state.shape}")
-        if self._shared is not None:
-            shared = np.asarray(state["shared_weights_pa"], dtype=float)
-            if shared.shape != self._shared.shape:
-                raise ValueError(f"state has shared weights {shared.shape}, expected {self._shared.shape}")
-            self._shared[:] = shared
-        self._bank[:] = w
+        problem = self._bank.shape_problem(state, "weights_pa", "shared_weights_pa", self.n_basis)
+        if problem is None and f.shape != self._filter_state.shape:
+            problem = f"filter state {f.shape}, expected {self._filter_state.shape}"
+        if problem is not None:
+            raise ValueError(f"state has {problem}")
+        self._bank.load(state, "weights_pa", "shared_weights_pa")
         self._filter_state[:] = f
         self._mf_delay.load_state_dict(state["delays"]["mf"])
         self._io_delay.load_state_dict(state["delays"]["io"])

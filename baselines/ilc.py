@@ -53,11 +53,11 @@ import typing
 
 import numpy as np
 
+from baselines.contexts import ContextBank, context_problems
 from baselines.delay import delay_problem, delay_steps
 from baselines.validation import (
     Problems,
     check_choice,
-    check_contexts,
     check_dt,
     check_finite,
     check_non_negative,
@@ -102,11 +102,7 @@ class ILCParams:
         check_non_negative(problems, "lead_ms", self.lead_ms, "ms")
         check_optional_positive(problems, "q_cutoff_hz", self.q_cutoff_hz, "Hz", "no Q filter")
         check_optional_positive(problems, "command_limit_pa", self.command_limit_pa, "Pa", "no clip")
-        check_contexts(problems, "contexts", self.contexts)
-        if not isinstance(self.context_shared, bool):
-            problems.append(("context_shared", f"must be true or false, got {self.context_shared!r}"))
-        elif self.context_shared and self.contexts == 1:
-            problems.append(("context_shared", "needs contexts > 1 (a command shared by the context labels)"))
+        context_problems(problems, self.contexts, self.context_shared, "a command")
         raise_if(problems)
 
 
@@ -164,11 +160,8 @@ class IterativeLearningController:
             raise ValueError("; ".join(f"{name} {message}" for name, message in found))
         self._lead = delay_steps(params.lead_ms, self.dt_ms, "lead_ms")
         self._steps = 0  # 0: not yet fixed by start_trial
-        self._bank = np.zeros((params.contexts, 0))  #: one stored command per context label
-        #: the labels' shared command (``context_shared``), else None
-        self._shared = np.zeros(0) if params.contexts > 1 and params.context_shared else None
-        self._context = 0
-        self._command = self._bank[0]  #: the row of the label in force
+        #: the stored command of each context label (and the one they share, with context_shared)
+        self._bank = ContextBank(params.contexts, params.context_shared, 0)
         self._error = np.zeros(0)
         self._k = 0
         self._in_trial = False
@@ -196,24 +189,22 @@ class IterativeLearningController:
     def context(self) -> int:
         """The context label in force: whose command a trial replays and updates (always 0 with
         ``contexts: 1``). ``ValueError`` outside the labels or during a trial."""
-        return self._context
+        return self._bank.label
 
     @context.setter
     def context(self, label: int) -> None:
         label = context_label(label, self.params.contexts)
-        if self._in_trial and label != self._context:
-            raise ValueError(f"ILC context changed from {self._context} to {label} during a trial "
+        if self._in_trial and label != self._bank.label:
+            raise ValueError(f"ILC context changed from {self._bank.label} to {label} during a trial "
                              f"(step {self._k} of {self._steps}): a trial replays one label's command")
-        self._context = label
-        self._command = self._bank[label]
+        self._bank.select(label)
 
     def copy_context(self, source: int, target: int) -> None:
         """Label ``target``'s stored command becomes a copy of label ``source``'s (``ValueError``
         during a trial)."""
-        source, target = (context_label(x, self.params.contexts) for x in (source, target))
         if self._in_trial:
             raise ValueError("ILC copy_context during a trial: a trial replays one label's command")
-        self._bank[target] = self._bank[source]
+        self._bank.copy(source, target)
 
     def reset(self) -> None:
         """Start of a trial: the step index and error record restart; the command is kept."""
@@ -229,7 +220,7 @@ class IterativeLearningController:
     def state_summary(self) -> str:
         """One line on the state, for an error message about a non-finite command."""
         return (f"ILC: {self.trials_completed} trials completed, command finite: "
-                f"{bool(np.isfinite(self._command).all())}, last error RMS {self.last_error_rms:.6g}")
+                f"{bool(np.isfinite(self._bank.active).all())}, last error RMS {self.last_error_rms:.6g}")
 
     def start_trial(self, steps: int) -> None:
         """Begin a trial of ``steps`` ticks (also does :meth:`reset`'s work).
@@ -244,10 +235,7 @@ class IterativeLearningController:
         steps = int(steps)
         if self._steps == 0:
             self._steps = steps
-            self._bank = np.zeros((self.params.contexts, steps))
-            self._command = self._bank[self._context]
-            if self._shared is not None:
-                self._shared = np.zeros(steps)
+            self._bank.resize(steps)
             self._error = np.zeros(steps)
         elif steps != self._steps:
             raise ValueError(f"ILC stores a command of {self._steps} steps per trial, but this trial has {steps} "
@@ -284,7 +272,7 @@ class IterativeLearningController:
             raise ValueError(f"ILC step {k + 1} of a trial of {self._steps} steps: past the stored command")
         self._error[k] = feedback_pa if self.params.error == "pd_output" else desired[0] - measured[0]
         self._k = k + 1
-        return float(self._command[k]) if self._shared is None else float(self._command[k] + self._shared[k])
+        return float(self._bank.command(k))
 
     def end_trial(self) -> None:
         """After the last step of a completed trial: diagnostics, then the update if learning.
@@ -308,16 +296,17 @@ class IterativeLearningController:
         if not self._learning:
             self.last_update_rms_pa = 0.0
             return
-        if self._shared is None:
-            new = self.updated_command(self._command, e)
-            self.last_update_rms_pa = float(np.sqrt(np.mean((new - self._command) ** 2)))
-            self._command[:] = new
+        bank = self._bank
+        if bank.shared is None:
+            new = self.updated_command(bank.active, e)
+            self.last_update_rms_pa = float(np.sqrt(np.mean((new - bank.active) ** 2)))
+            bank.active[:] = new
             return
-        played = self._command + self._shared
+        played = bank.command()
         change = self.updated_command(played, e) - played
         self.last_update_rms_pa = float(np.sqrt(np.mean(change ** 2)))
-        self._command += 0.5 * change
-        self._shared += 0.5 * change
+        bank.active += 0.5 * change
+        bank.shared += 0.5 * change
 
     def updated_command(self, command: np.ndarray, error: np.ndarray) -> np.ndarray:
         """``Q[u + L_p e(k + l) + L_d de/dt(k + l)]``, clipped (module docstring); a pure function."""
@@ -337,20 +326,13 @@ class IterativeLearningController:
     def weights(self) -> dict[str, np.ndarray]:
         """``{"command_pa": u(k)}``, the stored command per tick [Pa] (empty before a trial); with
         ``contexts`` K > 1 a ``[K, steps]`` array, one row per label."""
-        out = {"command_pa": self._commands_out()}
-        if self._shared is not None:
-            out["shared_command_pa"] = self._shared.copy()
-        return out
-
-    def _commands_out(self) -> np.ndarray:
-        return self._bank[0].copy() if self.params.contexts == 1 else self._bank.copy()
+        return self._bank.state("command_pa", "shared_command_pa")
 
     def state_dict(self) -> dict:
         """Command, error record, position in the trial, flags and diagnostics."""
         return {
             "steps": self._steps,
-            "command_pa": self._commands_out(),
-            **({} if self._shared is None else {"shared_command_pa": self._shared.copy()}),
+            **self._bank.state("command_pa", "shared_command_pa"),
             "error": self._error.copy(),
             "k": self._k,
             "in_trial": self._in_trial,
@@ -363,21 +345,14 @@ class IterativeLearningController:
     def load_state_dict(self, state: dict) -> None:
         """Restore :meth:`state_dict` output exactly; ``ValueError`` if the arrays do not fit."""
         steps = int(state["steps"])
-        command = np.asarray(state["command_pa"], dtype=float)
         error = np.asarray(state["error"], dtype=float)
-        k = self.params.contexts
-        shape = (steps,) if k == 1 else (k, steps)
-        if command.shape != shape or error.shape != (steps,):
-            raise ValueError(f"ILC state: command {command.shape} and error {error.shape} must be {shape} and "
-                             f"({steps},)")
-        if self._shared is not None:
-            shared = np.asarray(state["shared_command_pa"], dtype=float)
-            if shared.shape != (steps,):
-                raise ValueError(f"ILC state: shared command {shared.shape} must be ({steps},)")
-            self._shared = shared.copy()
+        problem = self._bank.shape_problem(state, "command_pa", "shared_command_pa", steps)
+        if problem is None and error.shape != (steps,):
+            problem = f"error {error.shape}, expected {(steps,)}"
+        if problem is not None:
+            raise ValueError(f"ILC state: {problem}")
         self._steps = steps
-        self._bank = command.reshape(k, steps).copy()
-        self._command = self._bank[self._context]
+        self._bank.load(state, "command_pa", "shared_command_pa")
         self._error = error.copy()
         self._k = int(state["k"])
         self._in_trial = bool(state["in_trial"])

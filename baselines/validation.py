@@ -83,12 +83,6 @@ def check_dt(dt_ms: object) -> float:
     return float(dt_ms)
 
 
-def check_contexts(problems: Problems, name: str, value: object) -> None:
-    """A count of context labels: an integer >= 1 (1: the learner is told no context)."""
-    if not (isinstance(value, int) and not isinstance(value, bool) and value >= 1):
-        problems.append((name, f"must be an integer >= 1 (1: no context signal), got {value!r}"))
-
-
 def context_label(label: object, contexts: int) -> int:
     """``label`` as an int if it is a context label of ``contexts`` (0 to ``contexts - 1``);
     ``ValueError`` naming the range otherwise."""
