@@ -210,6 +210,8 @@ class CerebellarController:
     @context.setter
     def context(self, label: int) -> None:
         self.mf_encoder.context = label
+        if self._compiled is not None:  # (a compiled step made later reads the encoder's)
+            self._compiled.set_context(self.mf_encoder.context)
 
     def copy_context(self, source: int, target: int) -> None:
         """Label ``target``'s granule sub-grids take label ``source``'s GR->PK weights (cell for

@@ -207,7 +207,6 @@ class CompiledStep:
         io_p0, io_span = io_encoder.rates_per_step()
         self._cd = cd = np.array([p_base, p_span, io_p0, io_span, decoder.alpha, decoder.hz_per_spike,
                                   decoder.gain_pa_per_hz, mf_encoder.context])
-        self._mf_encoder = mf_encoder
         gr, pk, dcn = engine.spikes()
         self._ci = ci = np.zeros(8, dtype=np.int64)
         ci[_N_PER] = mf_encoder.n_per_variable
@@ -233,10 +232,14 @@ class CompiledStep:
         #: ``last_spikes`` while this runs)
         self.last_spikes = {"mf": self._mf_now[0], "io": self._io_now[0], "gr": gr, "pk": pk, "dcn": dcn}
 
+    def set_context(self, label: int) -> None:
+        """The context label the context fibres code from the next step on (the encoder's, which
+        :attr:`cerebellum_snn.controller.CerebellarController.context` sets with it)."""
+        self._cd[_CONTEXT] = label
+
     def step(self, q_d: float, v_d: float, q: float, v: float, err: float) -> float:
         """One step; the command [Pa]. Raises ValueError if an input is not finite."""
         engine = self.engine
-        self._cd[_CONTEXT] = self._mf_encoder.context  # (set per phase on the encoder)
         net = engine.begin_step(self._mf_now, self._io_now, self._pk_noise, self._dcn_noise)
         if net is not self._net:  # (an array was replaced: a new table; the old arrays are let go)
             self._table = address_table([*self._args, *net])

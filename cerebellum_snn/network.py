@@ -116,8 +116,9 @@ def sub_grid_labels(params: CerebellumParams) -> np.ndarray:
     """The context label of each granule cell's sub-grid (``encoding.contexts`` > 1): 0 to K - 1,
     or -1 for the shared sub-grid (``encoding.context_shared``), which fires in every context."""
     enc = params.encoding
-    shared = 1 if sub_grids(enc) > enc.contexts else 0
-    return (np.arange(params.sizes.gr) // (enc.gr_grid[0] * enc.gr_grid[1])) % sub_grids(enc) - shared
+    n_sub = sub_grids(enc)
+    shared = 1 if n_sub > enc.contexts else 0  # (the shared sub-grid comes first in its copy)
+    return (np.arange(params.sizes.gr) // (enc.gr_grid[0] * enc.gr_grid[1])) % n_sub - shared
 
 
 def _mf_gr_weights(params: CerebellumParams) -> torch.Tensor:

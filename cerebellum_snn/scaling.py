@@ -96,11 +96,11 @@ def copy_pairs(n_copies: int) -> list[tuple[int, int]]:
     return [(c % r, c // r) for c in range(n_copies)]
 
 
-def copies(gr: int, gr_grid: tuple[int, ...], contexts: int = 1) -> int:
-    """Granule grid copies in a layer of ``gr`` cells (``gr // (n_a n_v K)``, a copy being one
-    sub-grid per context label, K = ``contexts``; 1 for a bad grid)."""
+def copies(gr: int, gr_grid: tuple[int, ...], n_sub: int = 1) -> int:
+    """Granule grid copies in a layer of ``gr`` cells (``gr // (n_a n_v n_sub)``, a copy being
+    ``n_sub`` sub-grids, :func:`sub_grids`; 1 for a bad grid)."""
     try:
-        cells = int(gr_grid[0]) * int(gr_grid[1]) * max(int(contexts), 1)
+        cells = int(gr_grid[0]) * int(gr_grid[1]) * max(int(n_sub), 1)
     except (TypeError, ValueError, IndexError):
         return 1
     return max(gr // cells, 1) if cells > 0 else 1

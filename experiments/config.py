@@ -276,9 +276,10 @@ class Config:
     @property
     def learner_contexts(self) -> int:
         """Context labels the feed-forward learner is built with (1: it is told none)."""
-        if self.feedforward == "snn":
-            return self.cerebellum.encoding.contexts
-        return (self.adaptive_filter if self.feedforward == "adaptive_filter" else self.ilc).contexts
+        group = self
+        for name in self.learner_key.split("."):
+            group = getattr(group, name)
+        return group.contexts
 
     def context_of(self, phase: Phase) -> int:
         """The label the learner is told in ``phase``: the phase's ``context`` when the learner has
