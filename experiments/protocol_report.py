@@ -26,6 +26,7 @@ Reads only the run directories; runs nothing.
 from __future__ import annotations
 
 import argparse
+import re
 import sys
 from pathlib import Path
 
@@ -53,8 +54,14 @@ def _label(run: RunDir, by: str) -> str:
     return ", ".join(f"{name}={_value(data, k)}" for name, k in zip(names, keys))
 
 
+def _natural(label: str) -> list:
+    """Sort key: the label's runs of digits as numbers, so ``160`` < ``800`` < ``1600``."""
+    return [(0, float(part), "") if part.isdigit() else (1, 0.0, part) for part in re.split(r"(\d+)", label) if part]
+
+
 def collect(sweep_dir: Path, by: str = "feedforward") -> dict[str, list[dict]]:
-    """``label -> [protocol block per finished run, with its seed]``, labels in first-seen order."""
+    """``label -> [protocol block per finished run, with its seed]``, labels in natural order
+    (numbers by value)."""
     out: dict[str, list[dict]] = {}
     for path in sorted(p for p in Path(sweep_dir).iterdir() if p.is_dir()):
         run = RunDir(path)
@@ -67,7 +74,7 @@ def collect(sweep_dir: Path, by: str = "feedforward") -> dict[str, list[dict]]:
         out.setdefault(_label(run, by), []).append({**metrics["protocol"], "seed": metrics["seed"]})
     for rows in out.values():
         rows.sort(key=lambda r: r["seed"])
-    return out
+    return dict(sorted(out.items(), key=lambda item: _natural(item[0])))
 
 
 Row = tuple[str, str, list, int]  #: (learner label, quantity, one value per seed or None, digits)

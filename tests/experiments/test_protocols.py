@@ -406,6 +406,21 @@ def test_protocol_report_groups_runs_by_learner_and_gives_mean_and_range(tmp_pat
     assert "feedforward=snn, adaptive_filter.contexts=1, ilc.contexts=2 (seeds 0, 1)" in out
 
 
+def test_protocol_report_orders_numeric_labels_by_value(tmp_path):
+    import json
+
+    from experiments import protocol_report
+    from experiments.rundir import RunDir
+
+    for pk in (800, 160, 1600):  # as strings, and as the directories sort: 160, 1600, 800
+        d = tmp_path / f"cerebellum.sizes.pk={pk},seed=0"
+        d.mkdir()
+        (d / RunDir.CONFIG).write_text(f"cerebellum: {{sizes: {{pk: {pk}}}}}\nseed: 0\n")
+        (d / RunDir.METRICS).write_text(json.dumps({"status": "finished", "seed": 0,
+                                                    "protocol": {"kind": "disturbance", "phases": []}}))
+    assert list(protocol_report.collect(tmp_path, "cerebellum.sizes.pk")) == ["160", "800", "1600"]
+
+
 def test_an_alternation_run_writes_its_summary_figure_and_report(tmp_path, capsys):
     """End to end on a short world (the SNN, 0.4 s trials): the summary in metrics.json matches the
     phases' own RMSEs, the figure is drawn, and protocol_report reads it."""
