@@ -27,7 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .rundir import RunDir, RunDirError
+from .rundir import RunDir, RunDirError, numeric_order
 
 COLUMNS = (
     ("pd_rmse_deg", "PD alone [deg]", 3),
@@ -90,7 +90,7 @@ def compare(sweep_dir: Path, by: str = "feedforward", phase: str = "train") -> d
     if not rows:
         raise ValueError(f"{sweep_dir}: no finished run directories")
     out: dict = {}
-    for group in dict.fromkeys(r["group"] for r in rows):
+    for group in numeric_order(dict.fromkeys(r["group"] for r in rows)):
         mine = [r for r in rows if r["group"] == group]
         entry: dict = {"seeds": [r["seed"] for r in mine]}
         for key, _, _ in COLUMNS:

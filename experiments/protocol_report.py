@@ -26,13 +26,12 @@ Reads only the run directories; runs nothing.
 from __future__ import annotations
 
 import argparse
-import re
 import sys
 from pathlib import Path
 
 import numpy as np
 
-from .rundir import RunDir, RunDirError
+from .rundir import RunDir, RunDirError, numeric_order
 
 
 def _value(data: dict, key: str):
@@ -54,14 +53,9 @@ def _label(run: RunDir, by: str) -> str:
     return ", ".join(f"{name}={_value(data, k)}" for name, k in zip(names, keys))
 
 
-def _natural(label: str) -> list:
-    """Sort key: the label's runs of digits as numbers, so ``160`` < ``800`` < ``1600``."""
-    return [(0, float(part), "") if part.isdigit() else (1, 0.0, part) for part in re.split(r"(\d+)", label) if part]
-
-
 def collect(sweep_dir: Path, by: str = "feedforward") -> dict[str, list[dict]]:
-    """``label -> [protocol block per finished run, with its seed]``, labels in natural order
-    (numbers by value)."""
+    """``label -> [protocol block per finished run, with its seed]``, labels in first-seen order,
+    or by value when every label is a number."""
     out: dict[str, list[dict]] = {}
     for path in sorted(p for p in Path(sweep_dir).iterdir() if p.is_dir()):
         run = RunDir(path)
@@ -74,7 +68,7 @@ def collect(sweep_dir: Path, by: str = "feedforward") -> dict[str, list[dict]]:
         out.setdefault(_label(run, by), []).append({**metrics["protocol"], "seed": metrics["seed"]})
     for rows in out.values():
         rows.sort(key=lambda r: r["seed"])
-    return dict(sorted(out.items(), key=lambda item: _natural(item[0])))
+    return {label: out[label] for label in numeric_order(out)}
 
 
 Row = tuple[str, str, list, int]  #: (learner label, quantity, one value per seed or None, digits)

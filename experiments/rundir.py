@@ -319,3 +319,13 @@ def git_commit() -> str:
         return sha.stdout.strip() + ("+dirty" if dirty.stdout.strip() else "")
     except (OSError, subprocess.SubprocessError):
         return "unknown"
+
+
+def numeric_order(labels) -> list[str]:
+    """Group labels in the order given, or by value when every label is a number (a sweep over
+    ``sizes.pk``: 160, 800, 1600, where run directories sort 160, 1600, 800)."""
+    labels = list(labels)
+    try:
+        return sorted(labels, key=float)
+    except ValueError:
+        return labels

@@ -54,3 +54,16 @@ def test_json_output_round_trips(tmp_path, capsys):
     assert compare.main([str(tmp_path), "--json"]) == 0
     data = json.loads(capsys.readouterr().out)
     assert data["adaptive_filter"]["ratio_ff_to_pd"]["mean"] == pytest.approx(0.3)
+
+
+def test_numeric_groups_come_in_order_of_value(tmp_path):
+    # run directories sort 160, 1600, 800; a table over a number reads 160, 800, 1600
+    for pk in (160, 1600, 800):
+        run = RunDir(tmp_path / f"cerebellum.sizes.pk={pk},seed=0")
+        run.write_config("", f"cerebellum: {{sizes: {{pk: {pk}}}}}\ndt_ms: 1.0\nseed: 0\n")
+        run.write_metrics({"name": "x", "seed": 0, "status": "finished", "phases": {"train": {"rmse_deg": [1.0]}},
+                           "summary": {"pd_rmse_deg": 1.0, "pd_ff_rmse_deg": 0.2, "ff_rmse_deg": 0.8,
+                                       "ratio_pd_ff_to_pd": 0.2, "ratio_ff_to_pd": 0.8},
+                           "timing": {"simulated_s": 1.0, "wall_s": 1.0, "realtime_factor": 1.0}})
+    assert list(compare.compare(tmp_path, by="cerebellum.sizes.pk")) == ["160", "800", "1600"]
+
