@@ -144,3 +144,32 @@ def test_config_takes_the_size_alone_and_names_the_key_it_refuses():
     with pytest.raises(ConfigError) as err:
         load_config(MAIN, ["cerebellum.sizes.gr=1050"])
     assert [key for _, key, _ in err.value.problems] == ["cerebellum.sizes.gr"]
+
+
+def _learned_halves(pk, steps=3000):
+    p = CerebellumParams(sizes=SizeParams(pk=pk, io=pk, dcn=pk))
+    ctrl = CerebellarController(p, seed=2)
+    w0 = ctrl.gr_pk_weights.double().numpy().copy()
+    spikes, _ = run(ctrl, steps, error=0.5)
+    w = ctrl.gr_pk_weights.double().numpy()
+    moved = np.abs(w - w0).max(axis=1) > 0.0
+    half = pk // 2
+    return w[moved, :half] - w0[moved, :half], w[moved, half:] - w0[moved, half:], spikes
+
+
+def test_more_purkinje_pairs_average_the_noise_each_cell_learns():
+    # every cell of a half sees the same granule spikes and the same coded error, so the spread of
+    # its weights is its own noise; a half of five times the cells keeps that spread and the mean
+    # weights (the decoder reads each half's mean rate), and leaves 1/sqrt(5) of the spread in the
+    # mean: the frozen noise of the learned map (docs/protocols.md, "More Purkinje cells")
+    ag0, an0, s0 = _learned_halves(160)
+    ag1, an1, s1 = _learned_halves(800)
+    assert ag0.mean() * an0.mean() < 0  # the error taught the halves opposite ways
+    assert len(ag0) == len(ag1) > 50  # the same granule rows learned (the same seeded MF spikes)
+    for a, b in ((ag0, ag1), (an0, an1)):
+        assert b.std(axis=1).mean() == pytest.approx(a.std(axis=1).mean(), rel=0.15)
+        assert b.mean() == pytest.approx(a.mean(), rel=0.2)  # the half's mean change (seeds 0-4: within 15 %)
+    noise = [np.sqrt(((ag.var(1) + an.var(1)) / ag.shape[1]).mean()) for ag, an in ((ag0, an0), (ag1, an1))]
+    assert noise[1] / noise[0] == pytest.approx(1 / np.sqrt(5), rel=0.15)
+    for k in ("pk", "dcn"):  # each cell fires as before
+        assert s1[k].mean() == pytest.approx(s0[k].mean(), rel=0.1), k

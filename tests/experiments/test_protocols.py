@@ -339,6 +339,13 @@ def test_protocol_configs_use_the_main_jobs_model(path):
             block.update(dict.fromkeys(clips))
         assert other["phases"] == wide["phases"] and other["cerebellum"] == wide["cerebellum"]
         other["cerebellum"] = main["cerebellum"]
+    if path.stem == "generalize_pk800":  # the trained-span model with five times the PK, IO and DCN cells
+        more = [f"cerebellum.sizes.{k}=800" for k in ("pk", "io", "dcn")]
+        span = to_plain(load_config(REPO / "configs" / "protocols" / "generalize_trained_span.yaml", more))
+        assert other["cerebellum"]["sizes"]["pk"] == 5 * main["cerebellum"]["sizes"]["pk"]
+        assert other["phases"] == span["phases"] and other["cerebellum"] == span["cerebellum"]
+        assert other["adaptive_filter"] == span["adaptive_filter"]  # the clip it writes for both learners
+        other["cerebellum"], other["adaptive_filter"] = main["cerebellum"], main["adaptive_filter"]
     for key in ("dt_ms", "trajectory", "plant", "pd", "teaching", "cerebellum", "adaptive_filter", "ilc", "runtime"):
         assert main[key] == other[key], key
     assert cfg.protocol.kind != "none"
