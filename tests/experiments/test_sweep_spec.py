@@ -130,4 +130,5 @@ def test_shipped_sweeps_validate(path):
 
 def test_the_shipped_ablations_are_all_there():
     assert {p.stem for p in SHIPPED} >= {"no_ltd", "no_ltp", "tau_kernel", "nu_ratio", "gr_count",
-                                          "io_max_rate", "teaching_signal", "ff_gain", "pd_gains", "gr_count_rule"}
+                                          "io_max_rate", "teaching_signal", "ff_gain", "pd_gains", "gr_count_rule",
+                                          "pk_count"}
