@@ -6,7 +6,9 @@ Per test phase with a controller using the learner: the inverse-dynamics fit of 
 command (PD + feed-forward) on the measured state, u = k q + b qdot + I qddot + c [kPa, deg];
 the olive's saturation (share of ticks with |teaching error| >= 1); the feed-forward command's
 range; for PD + SNN phases, the (q, qdot) fit of the command the DCN must give before the
-decoder's low-pass (u + tau du/dt). For the trained weights: the share at each bound. Per
+decoder's low-pass (u + tau du/dt), and the fit of the PD's command beside the learner on the
+desired state, u_fb = c + k q + b qdot + I qddot + F tanh(qdot / 5 deg/s): what the learner's
+command lacks on that reference. For the trained weights: the share at each bound. Per
 reference: the granule cells that fire (the encoder and GR layer driven by the desired state
 alone, learning off).
 """
@@ -49,6 +51,23 @@ def fit_pre_filter(s: dict, tau_s: float) -> tuple[float, float]:
     return float(coef[0]), float(coef[1])
 
 
+SIGN_SCALE_DEG_S = 5.0  #: the velocity over which the smooth sign tanh(qdot_d / scale) turns
+
+
+def fit_pd_share(s: dict) -> tuple[np.ndarray, float]:
+    """Least squares of the PD's command beside the learner on the desired state,
+    u_fb = c + k q_d + b qdot_d + I qddot_d + F tanh(qdot_d / 5 deg/s) [kPa, deg]:
+    what the learner's command lacks where PD + learner tracks (coefficients, R^2)."""
+    dt = float(s["time_s"][1] - s["time_s"][0])
+    q = s["desired_deg"]
+    v = np.gradient(q, dt)
+    keep = slice(500, None)
+    x = np.stack([np.ones_like(q), q, v, np.gradient(v, dt), np.tanh(v / SIGN_SCALE_DEG_S)], axis=1)[keep]
+    u = s["u_fb_kpa"][keep]
+    coef, *_ = np.linalg.lstsq(x, u, rcond=None)
+    return coef, 1.0 - (u - x @ coef).var() / u.var()
+
+
 def granule_activity(cfg, traj, weights: torch.Tensor | None, seconds: float = 4.0) -> np.ndarray:
     """Spike count of every GR cell over ``seconds`` of ``traj``'s desired state (measured = desired)."""
     ctl = CerebellarController(cfg.cerebellum, cfg.dt_ms, cfg.seed)
@@ -77,7 +96,10 @@ def main(run_dir: str) -> None:
         pre = ""
         if ph.controller == "pd+ff":
             k, b = fit_pre_filter(s, cfg.cerebellum.decoding.filter_tau_ms / 1000.0)
-            pre = f" | before the decoder filter: k {k:.2f} b {b:.3f}"
+            share, r2_share = fit_pd_share(s)
+            pre = (f" | before the decoder filter: k {k:.2f} b {b:.3f}"
+                   f" | PD beside it: c {share[0]:.2f} k {share[1]:.3f} b {share[2]:.3f} I {share[3]:.4f}"
+                   f" F {share[4]:.2f} R^2 {r2_share:.2f}")
         print(f"{ph.name:14s} {coef[0]:7.2f} {coef[1]:7.3f} {coef[2]:8.4f} {coef[3]:7.2f} {r2:5.3f} | {sat:5.3f} | "
               f"{s['u_ff_kpa'].min():7.1f} {s['u_ff_kpa'].max():7.1f} | {0.5 * (u.max() - u.min()):6.1f}{pre}")
     w = run.read_weights()
