@@ -8,7 +8,8 @@ the olive's saturation (share of ticks with |teaching error| >= 1); the feed-for
 range; for PD + SNN phases, the (q, qdot) fit of the command the DCN must give before the
 decoder's low-pass (u + tau du/dt), and the fit of the PD's command beside the learner on the
 desired state, u_fb = c + k q + b qdot + I qddot + F tanh(qdot / 5 deg/s): what the learner's
-command lacks on that reference. For the trained weights: the share at each bound. Per
+command lacks on that reference (on a single sine k is the effective stiffness, I "nan"). For
+the trained weights: the share at each bound. Per
 reference: the granule cells that fire (the encoder and GR layer driven by the desired state
 alone, learning off).
 """
@@ -56,16 +57,27 @@ SIGN_SCALE_DEG_S = 5.0  #: the velocity over which the smooth sign tanh(qdot_d /
 
 def fit_pd_share(s: dict) -> tuple[np.ndarray, float]:
     """Least squares of the PD's command beside the learner on the desired state,
-    u_fb = c + k q_d + b qdot_d + I qddot_d + F tanh(qdot_d / 5 deg/s) [kPa, deg]:
-    what the learner's command lacks where PD + learner tracks (coefficients, R^2)."""
+    u_fb = c + k q_d + b qdot_d + I qddot_d + F tanh(qdot_d / 5 deg/s) [kPa, deg]: what the
+    learner's command lacks where PD + learner tracks (coefficients ``[c, k, b, I, F]``, R^2).
+
+    On a single sine ``qddot = -w^2 q``, so k and I cannot be told apart: then (acceleration
+    explained by the angle to R^2 > 0.999) the fit leaves qddot out, k is the effective
+    stiffness ``k - w^2 I`` and I is NaN."""
     dt = float(s["time_s"][1] - s["time_s"][0])
     q = s["desired_deg"]
     v = np.gradient(q, dt)
+    a = np.gradient(v, dt)
     keep = slice(500, None)
-    x = np.stack([np.ones_like(q), q, v, np.gradient(v, dt), np.tanh(v / SIGN_SCALE_DEG_S)], axis=1)[keep]
+    x = np.stack([np.ones_like(q), q, v, a, np.tanh(v / SIGN_SCALE_DEG_S)], axis=1)[keep]
     u = s["u_fb_kpa"][keep]
-    coef, *_ = np.linalg.lstsq(x, u, rcond=None)
-    return coef, 1.0 - (u - x @ coef).var() / u.var()
+    qa = x[:, [0, 1]]
+    a_fit, *_ = np.linalg.lstsq(qa, x[:, 3], rcond=None)
+    single = 1.0 - (x[:, 3] - qa @ a_fit).var() / x[:, 3].var() > 0.999
+    cols = [0, 1, 2, 4] if single else [0, 1, 2, 3, 4]
+    fit, *_ = np.linalg.lstsq(x[:, cols], u, rcond=None)
+    coef = np.full(5, np.nan)
+    coef[cols] = fit
+    return coef, 1.0 - (u - x[:, cols] @ fit).var() / u.var()
 
 
 def granule_activity(cfg, traj, weights: torch.Tensor | None, seconds: float = 4.0) -> np.ndarray:

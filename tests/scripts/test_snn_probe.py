@@ -27,3 +27,17 @@ def test_pd_share_recovers_a_known_command_on_a_sum_of_sines():
     # np.gradient's differences (one-sided at the ends) against the exact derivatives: within 0.5 %
     assert coef == pytest.approx([-2.0, 0.3, -0.05, 0.09, 5.0], rel=5e-3, abs=5e-3)
     assert r2 == pytest.approx(1.0, abs=1e-3)
+
+
+def test_on_a_single_sine_the_stiffness_is_the_effective_one():
+    # q'' = -w^2 q on a sine: k and I are one term, k - w^2 I, and I is not reported
+    t = np.arange(4000) * 1e-3
+    w = 2 * np.pi * 0.5
+    q = 10 * np.sin(w * t)
+    v = 10 * w * np.cos(w * t)
+    u_fb = 1.0 - 0.5 * q + 0.1 * v + 0.02 * (-w**2 * q) + 4.0 * np.tanh(v / probe.SIGN_SCALE_DEG_S)
+    coef, r2 = probe.fit_pd_share({"time_s": t, "desired_deg": q, "u_fb_kpa": u_fb})
+    assert np.isnan(coef[3])
+    assert coef[[0, 1, 2, 4]] == pytest.approx([1.0, -0.5 - 0.02 * w**2, 0.1, 4.0], rel=5e-3, abs=5e-3)
+    assert r2 == pytest.approx(1.0, abs=1e-3)
+
