@@ -105,8 +105,9 @@ def test_sigterm_then_resume_is_exact(ff, tmp_path, capsys):
     _same_run(run_dir, _only_dir(tmp_path / "ref"))
 
 
-@pytest.mark.parametrize("ff", ["adaptive_filter", "ilc"])
-def test_sigint_between_trials_then_resume_is_exact(ff, tmp_path, capsys, monkeypatch):
+def _interrupted_resumed_and_reference(config, tmp_path, capsys, monkeypatch, call, phase, done):
+    """Run ``config`` with a SIGINT during its ``call``-th trial (``done`` trials of ``phase``
+    finished by then), resume it, and run it again uninterrupted: (resumed run, reference run)."""
     from experiments import experiment
 
     real = experiment.run_trial
@@ -114,22 +115,29 @@ def test_sigint_between_trials_then_resume_is_exact(ff, tmp_path, capsys, monkey
 
     def run_trial(cfg, phase, arm, pd, learner, trial=0):
         calls["n"] += 1
-        if calls["n"] == 4:  # during train trial 3
+        if calls["n"] == call:
             os.kill(os.getpid(), signal.SIGINT)
         return real(cfg, phase, arm, pd, learner, trial=trial)
 
-    config = _config_file(tmp_path, ff)
     monkeypatch.setattr(experiment, "run_trial", run_trial)
     status, _, err = _run([config, "--out", tmp_path / "runs"], capsys)
     assert status == 130, err
     run_dir = _only_dir(tmp_path / "runs")
-    assert len(_metrics(run_dir)["phases"]["train"]["rmse_deg"]) == 2
+    assert len(_metrics(run_dir)["phases"][phase]["rmse_deg"]) == done
     monkeypatch.undo()
     status, _, err = _run(["--resume", run_dir], capsys)
     assert status == 0, err
     status, _, err = _run([config, "--out", tmp_path / "ref"], capsys)
     assert status == 0, err
-    _same_run(run_dir, _only_dir(tmp_path / "ref"))
+    ref = _only_dir(tmp_path / "ref")
+    _same_run(run_dir, ref)
+    return run_dir, ref
+
+
+@pytest.mark.parametrize("ff", ["adaptive_filter", "ilc"])
+def test_sigint_between_trials_then_resume_is_exact(ff, tmp_path, capsys, monkeypatch):
+    # during train trial 3
+    _interrupted_resumed_and_reference(_config_file(tmp_path, ff), tmp_path, capsys, monkeypatch, 4, "train", 2)
 
 
 @pytest.mark.parametrize("override, key", [
@@ -311,32 +319,12 @@ phases:
 def test_a_run_of_two_labels_resumes_exactly_inside_the_told_phase(ff, tmp_path, capsys, monkeypatch):
     """SIGINT during the second trial of the label-1 phase (after its context_from copy) and
     resumed: metrics, traces and the saved maps of both labels as the run never stopped."""
-    from experiments import experiment
     from experiments.rundir import RunDir
-
-    real = experiment.run_trial
-    calls = {"n": 0}
-
-    def run_trial(cfg, phase, arm, pd, learner, trial=0):
-        calls["n"] += 1
-        if calls["n"] == 5:  # pd_baseline, train x2, loaded 0, then during loaded trial 1
-            os.kill(os.getpid(), signal.SIGINT)
-        return real(cfg, phase, arm, pd, learner, trial=trial)
 
     config = tmp_path / "ctx.yaml"
     config.write_text(CONTEXTS.format(ff=ff))
-    monkeypatch.setattr(experiment, "run_trial", run_trial)
-    status, _, err = _run([config, "--out", tmp_path / "runs"], capsys)
-    assert status == 130, err
-    run_dir = _only_dir(tmp_path / "runs")
-    assert len(_metrics(run_dir)["phases"]["loaded"]["rmse_deg"]) == 1
-    monkeypatch.undo()
-    status, _, err = _run(["--resume", run_dir], capsys)
-    assert status == 0, err
-    status, _, err = _run([config, "--out", tmp_path / "ref"], capsys)
-    assert status == 0, err
-    ref = _only_dir(tmp_path / "ref")
-    _same_run(run_dir, ref)
+    # pd_baseline, train x2, loaded 0, then during loaded trial 1
+    run_dir, ref = _interrupted_resumed_and_reference(config, tmp_path, capsys, monkeypatch, 5, "loaded", 1)
     a, b = RunDir(run_dir).read_weights(), RunDir(ref).read_weights()
     for name, value in b["back"].items():
         if isinstance(value, (torch.Tensor, np.ndarray)):
