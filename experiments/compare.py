@@ -15,7 +15,8 @@ separated; a row per combination) the mean +- sd over the seeds (ddof 0) of:
 - ``wall_s``: the run's own wall time (simulation and file writes, not the figures) and
   ``us_per_step``, that time over all the ticks the run simulated (PD-only phases included).
 
-Reads only the run directories; runs nothing.
+Rows come in the order of the sweep's grid (``summary.csv``), or by value when every label is a
+number. Reads only the run directories; runs nothing.
 """
 
 from __future__ import annotations
@@ -27,7 +28,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .rundir import RunDir, RunDirError, numeric_order
+from .rundir import RunDir, RunDirError, numeric_order, sweep_run_dirs
 
 COLUMNS = (
     ("pd_rmse_deg", "PD alone [deg]", 3),
@@ -83,7 +84,7 @@ def compare(sweep_dir: Path, by: str = "feedforward", phase: str = "train") -> d
     if not sweep_dir.is_dir():
         raise ValueError(f"{sweep_dir}: not a directory")
     rows = []
-    for path in sorted(p for p in sweep_dir.iterdir() if p.is_dir()):
+    for path in sweep_run_dirs(sweep_dir):
         row = run_row(RunDir(path), phase, by)
         if row is not None:
             rows.append(row)

@@ -31,7 +31,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .rundir import RunDir, RunDirError, numeric_order
+from .rundir import RunDir, RunDirError, numeric_order, sweep_run_dirs
 
 
 def _value(data: dict, key: str):
@@ -54,10 +54,10 @@ def _label(run: RunDir, by: str) -> str:
 
 
 def collect(sweep_dir: Path, by: str = "feedforward") -> dict[str, list[dict]]:
-    """``label -> [protocol block per finished run, with its seed]``, labels in first-seen order,
+    """``label -> [protocol block per finished run, with its seed]``, labels in the sweep grid's order,
     or by value when every label is a number."""
     out: dict[str, list[dict]] = {}
-    for path in sorted(p for p in Path(sweep_dir).iterdir() if p.is_dir()):
+    for path in sweep_run_dirs(Path(sweep_dir)):
         run = RunDir(path)
         try:
             metrics = run.read_metrics()

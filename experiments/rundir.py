@@ -329,3 +329,25 @@ def numeric_order(labels) -> list[str]:
         return sorted(labels, key=float)
     except ValueError:
         return labels
+
+
+SWEEP_SUMMARY = "summary.csv"  #: a sweep directory's table, one row per run in the grid's order
+
+
+def sweep_run_dirs(sweep_dir: Path) -> list[Path]:
+    """A sweep directory's run directories in the grid's order: the order of the ``run_dir``
+    column of its ``summary.csv`` (DESIGN.md), then any other folder (a run the table does not
+    list yet, or a folder of runs gathered by hand) by name. A missing or unreadable table gives
+    the folders by name alone."""
+    import csv
+
+    sweep_dir = Path(sweep_dir)
+    folders = sorted(p for p in sweep_dir.iterdir() if p.is_dir())
+    rank: dict[str, int] = {}
+    try:
+        with open(sweep_dir / SWEEP_SUMMARY, newline="") as f:
+            for row in csv.DictReader(f):
+                rank.setdefault(str(row.get("run_dir") or ""), len(rank))
+    except (OSError, csv.Error, UnicodeDecodeError):
+        rank = {}
+    return sorted(folders, key=lambda p: (rank.get(p.name, len(rank)), p.name))

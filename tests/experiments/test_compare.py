@@ -67,3 +67,19 @@ def test_numeric_groups_come_in_order_of_value(tmp_path):
                            "timing": {"simulated_s": 1.0, "wall_s": 1.0, "realtime_factor": 1.0}})
     assert list(compare.compare(tmp_path, by="cerebellum.sizes.pk")) == ["160", "800", "1600"]
 
+
+
+def test_groups_come_in_the_sweep_grid_order(tmp_path):
+    # folders sort adaptive_filter, ilc, snn; the sweep's grid (summary.csv) ran snn, ilc, adaptive_filter
+    for i, ff in enumerate(("snn", "ilc", "adaptive_filter")):
+        _fake_run(tmp_path / f"feedforward={ff},seed=0", ff, 0, 1.0, 0.1 * (i + 1), 0.5, [1.0], 1.0)
+    assert list(compare.compare(tmp_path)) == ["adaptive_filter", "ilc", "snn"]  # no table: by name
+    (tmp_path / "summary.csv").write_text(
+        "feedforward,seed,status,run_dir\n"
+        "snn,0,finished,\"feedforward=snn,seed=0\"\n"
+        "gone,0,failed,\"feedforward=gone,seed=0\"\n"  # listed, folder missing: skipped
+        "ilc,0,finished,\"feedforward=ilc,seed=0\"\n")
+    # adaptive_filter is not in the table (a run added by hand): after the listed ones
+    assert list(compare.compare(tmp_path)) == ["snn", "ilc", "adaptive_filter"]
+    (tmp_path / "summary.csv").write_bytes(b"\xff\xfe\x00")  # unreadable: by name again
+    assert list(compare.compare(tmp_path)) == ["adaptive_filter", "ilc", "snn"]
