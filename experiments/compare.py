@@ -28,7 +28,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .rundir import RunDir, RunDirError, numeric_order, sweep_run_dirs
+from .rundir import RunDir, RunDirError, config_value, numeric_order, sweep_run_dirs
 
 COLUMNS = (
     ("pd_rmse_deg", "PD alone [deg]", 3),
@@ -57,12 +57,7 @@ def run_row(run: RunDir, phase: str, by: str) -> dict | None:
     if metrics is None or metrics.get("status") != "finished":
         return None
     cfg = run.read_config_data() or {}
-    labels = []
-    for key in by.split(","):
-        value = cfg
-        for part in key.strip().split("."):
-            value = value.get(part) if isinstance(value, dict) else None
-        labels.append(str(value))
+    labels = [str(config_value(cfg, key.strip())) for key in by.split(",")]
     timing = metrics["timing"]
     dt_s = float(cfg.get("dt_ms", 1.0)) * 1e-3
     steps = timing["simulated_s"] / dt_s

@@ -31,14 +31,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .rundir import RunDir, RunDirError, numeric_order, sweep_run_dirs
-
-
-def _value(data: dict, key: str):
-    value = data
-    for part in key.split("."):
-        value = value.get(part) if isinstance(value, dict) else None
-    return value
+from .rundir import RunDir, RunDirError, config_value, numeric_order, sweep_run_dirs
 
 
 def _label(run: RunDir, by: str) -> str:
@@ -47,10 +40,10 @@ def _label(run: RunDir, by: str) -> str:
     data = run.read_config_data() or {}
     keys = [k.strip() for k in by.split(",") if k.strip()]
     if len(keys) == 1:
-        return str(_value(data, keys[0]))
+        return str(config_value(data, keys[0]))
     last = [k.rsplit(".", 1)[-1] for k in keys]
     names = [".".join(k.split(".")[-2:]) if last.count(n) > 1 else n for k, n in zip(keys, last)]
-    return ", ".join(f"{name}={_value(data, k)}" for name, k in zip(names, keys))
+    return ", ".join(f"{name}={config_value(data, k)}" for name, k in zip(names, keys))
 
 
 def collect(sweep_dir: Path, by: str = "feedforward") -> dict[str, list[dict]]:

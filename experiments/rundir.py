@@ -331,6 +331,21 @@ def numeric_order(labels) -> list[str]:
         return labels
 
 
+def config_value(data, dotted: str):
+    """The value of a dotted key in a resolved config's plain data, as ``--set`` names it:
+    mapping keys, and list entries by index (``phases.0.trials``); None where the path does not
+    lead anywhere."""
+    value = data
+    for part in dotted.split("."):
+        if isinstance(value, dict):
+            value = value.get(part)
+        elif isinstance(value, list) and part.isdigit() and int(part) < len(value):
+            value = value[int(part)]
+        else:
+            return None
+    return value
+
+
 SWEEP_SUMMARY = "summary.csv"  #: a sweep directory's table, one row per run in the grid's order
 
 

@@ -83,3 +83,18 @@ def test_groups_come_in_the_sweep_grid_order(tmp_path):
     assert list(compare.compare(tmp_path)) == ["snn", "ilc", "adaptive_filter"]
     (tmp_path / "summary.csv").write_bytes(b"\xff\xfe\x00")  # unreadable: by name again
     assert list(compare.compare(tmp_path)) == ["adaptive_filter", "ilc", "snn"]
+
+
+def test_groups_by_a_key_inside_the_phase_list(tmp_path):
+    # a sweep over phases.0.trials (as --set names it): the label is the trial count, not None
+    for trials in (61, 62):
+        run = RunDir(tmp_path / f"phases.0.trials={trials},seed=0")
+        run.write_config("", f"dt_ms: 1.0\nseed: 0\nphases:\n  - {{name: train, trials: {trials}}}\n"
+                             "  - {name: test}\n")
+        run.write_metrics({"name": "x", "seed": 0, "status": "finished", "phases": {"train": {"rmse_deg": [1.0]}},
+                           "summary": {"pd_rmse_deg": 1.0, "pd_ff_rmse_deg": 0.2, "ff_rmse_deg": 0.8,
+                                       "ratio_pd_ff_to_pd": 0.2, "ratio_ff_to_pd": 0.8},
+                           "timing": {"simulated_s": 1.0, "wall_s": 1.0, "realtime_factor": 1.0}})
+    assert list(compare.compare(tmp_path, by="phases.0.trials")) == ["61", "62"]
+    assert list(compare.compare(tmp_path, by="phases.2.trials")) == ["None"]  # no third phase
+    assert list(compare.compare(tmp_path, by="phases.x.trials")) == ["None"]  # not an index
