@@ -82,6 +82,7 @@ from baselines.validation import (
     check_range,
     is_number,
     raise_if,
+    rate_scale,
 )
 
 __all__ = ["AdaptiveFilterParams", "AdaptiveFilter", "delay_problems"]
@@ -254,6 +255,7 @@ class AdaptiveFilter:
         name = "io_delay_ms" if p.eligibility_delay_ms is None else "eligibility_delay_ms"
         self._eligibility = DelayLine(delay_steps(p.eligibility_ms, self.dt_ms, name), self.n_basis)
         self._learning = False
+        self._rate_scale = 1.0
         self._x = np.zeros(4)
         self._e_in = np.zeros(1)
         self.command_pa = 0.0  #: the last command returned by :meth:`step` [Pa]
@@ -276,6 +278,16 @@ class AdaptiveFilter:
     @learning.setter
     def learning(self, on: bool) -> None:
         self._learning = bool(on)
+
+    @property
+    def learning_rate_scale(self) -> float:
+        """``beta_pa_per_s`` is applied times this (1 by default; a phase's
+        ``learning_rate_scale``). Not a state: :meth:`reset` and :meth:`load_state_dict` leave it."""
+        return self._rate_scale
+
+    @learning_rate_scale.setter
+    def learning_rate_scale(self, scale: float) -> None:
+        self._rate_scale = rate_scale(scale)
 
     @property
     def context(self) -> int:
@@ -371,7 +383,8 @@ class AdaptiveFilter:
         eligible = self._eligibility.push(p)
         bank = self._bank
         if self._learning:
-            step = self.params.beta_pa_per_s * self.dt_ms * 1e-3 * e * (1.0 if bank.shared is None else 0.5)
+            step = (self.params.beta_pa_per_s * self._rate_scale * self.dt_ms * 1e-3 * e
+                    * (1.0 if bank.shared is None else 0.5))
             for w in (bank.active,) if bank.shared is None else (bank.active, bank.shared):
                 w += step * eligible
                 if self.params.w_max_pa is not None:

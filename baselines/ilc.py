@@ -64,6 +64,7 @@ from baselines.validation import (
     check_optional_positive,
     context_label,
     raise_if,
+    rate_scale,
 )
 from baselines.zero_phase import zero_phase_filter
 
@@ -166,6 +167,7 @@ class IterativeLearningController:
         self._k = 0
         self._in_trial = False
         self._learning = False
+        self._rate_scale = 1.0
         self.last_error_rms = math.nan
         self.last_update_rms_pa = math.nan
         self.trials_completed = 0
@@ -184,6 +186,17 @@ class IterativeLearningController:
     @learning.setter
     def learning(self, on: bool) -> None:
         self._learning = bool(on)
+
+    @property
+    def learning_rate_scale(self) -> float:
+        """The learning gains ``gain_p`` and ``gain_d_s`` are applied times this (1 by default; a
+        phase's ``learning_rate_scale``). Not a state: :meth:`reset` and :meth:`load_state_dict`
+        leave it."""
+        return self._rate_scale
+
+    @learning_rate_scale.setter
+    def learning_rate_scale(self, scale: float) -> None:
+        self._rate_scale = rate_scale(scale)
 
     @property
     def context(self) -> int:
@@ -309,13 +322,15 @@ class IterativeLearningController:
         bank.shared += 0.5 * change
 
     def updated_command(self, command: np.ndarray, error: np.ndarray) -> np.ndarray:
-        """``Q[u + L_p e(k + l) + L_d de/dt(k + l)]``, clipped (module docstring); a pure function."""
+        """``Q[u + L_p e(k + l) + L_d de/dt(k + l)]``, clipped (module docstring), with ``L_p`` and
+        ``L_d`` times :attr:`learning_rate_scale`; a pure function of its arguments and those."""
         p = self.params
         n = error.size
         shifted = error[np.minimum(np.arange(n) + self._lead, n - 1)]
-        v = command + p.gain_p * shifted
+        scale = self._rate_scale
+        v = command + (p.gain_p * scale) * shifted
         if p.gain_d_s != 0.0 and n > 1:
-            v = v + p.gain_d_s * np.gradient(shifted, self.dt_ms * 1e-3)
+            v = v + (p.gain_d_s * scale) * np.gradient(shifted, self.dt_ms * 1e-3)
         if p.q_cutoff_hz is not None:
             v = zero_phase_filter(v, p.q_cutoff_hz, 1000.0 / self.dt_ms)
         if p.command_limit_pa is not None:

@@ -83,6 +83,14 @@ def check_dt(dt_ms: object) -> float:
     return float(dt_ms)
 
 
+def rate_scale(scale: object) -> float:
+    """A learning-rate scale (a phase's ``learning_rate_scale``) as a float, or ``ValueError`` if
+    it is not a finite number > 0."""
+    if not (is_number(scale) and scale > 0):
+        raise ValueError(f"learning_rate_scale must be a finite number > 0, got {scale!r}")
+    return float(scale)
+
+
 def context_label(label: object, contexts: int) -> int:
     """``label`` as an int if it is a context label of ``contexts`` (0 to ``contexts - 1``);
     ``ValueError`` naming the range otherwise."""

@@ -167,6 +167,8 @@ class CerebellarController:
         self._state_in = np.zeros(4)
         self._error_in = np.zeros(1)
         self.command_pa = 0.0  #: last command returned by :meth:`step` [Pa]
+        self._base_nu = (self.parts.rule.nu0, self.parts.rule.nu1)  # the rates at scale 1
+        self._rate_scale = 1.0
         self.use_engine(runtime.engine)
         self.reset()
 
@@ -194,6 +196,27 @@ class CerebellarController:
             # BindsNET does not call the rule while learning is off, so its traces went stale
             self.parts.rule.reset_state_variables()
         self.network.train(on)
+
+    @property
+    def learning_rate_scale(self) -> float:
+        """The rule's ``nu0`` and ``nu1`` are the configured ones times this (1 by default; a
+        phase's ``learning_rate_scale``). Both scale together, so the drift balance ``nu0 = 0.75
+        tau nu1 r_IO0`` holds at any scale. Not a state: :meth:`reset` and
+        :meth:`load_state_dict` leave it."""
+        return self._rate_scale
+
+    @learning_rate_scale.setter
+    def learning_rate_scale(self, scale: float) -> None:
+        scale = float(scale)
+        if not (math.isfinite(scale) and scale > 0.0):
+            raise ValueError(f"learning_rate_scale must be a finite number > 0, got {scale!r}")
+        if scale == self._rate_scale:
+            return
+        rule = self.parts.rule
+        rule.nu0, rule.nu1 = self._base_nu[0] * scale, self._base_nu[1] * scale
+        self._rate_scale = scale
+        if isinstance(self.engine, FusedEngine):  # (it keeps its own float32 copy of the two rates)
+            self.engine.set_rule_rates()
 
     @property
     def gr_pk_weights(self) -> torch.Tensor:

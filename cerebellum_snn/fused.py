@@ -497,6 +497,15 @@ class FusedEngine:
         ``v`` and ``refrac_count`` buffers are views of."""
         return self._F
 
+    def set_rule_rates(self) -> None:
+        """Read the rule's ``nu0`` and ``nu1`` again (a controller scaled them: a phase's
+        ``learning_rate_scale``); the next step uses them. The bounds and decays are unchanged."""
+        rule = self.cn.gr_pk.update_rule
+        self._scal[_NU0] = rule.nu0
+        self._scal[_NEG_NU1] = -rule.nu1
+        self._ints[_DO_LTP] = bool(rule.nu0)
+        self._ints[_DO_LTD] = bool(rule.nu1)
+
     def activate(self) -> None:
         """Take over the layers' state buffers (keeping their values) and the weight tensors.
 

@@ -12,6 +12,8 @@ never ask which one they have:
 ``reset()``                        start-of-trial state (delay lines, filters, neuron state);
                                    never what was learned
 ``learning`` (settable bool)       plasticity on or off
+``learning_rate_scale``            its learning rates times this, set before every trial
+(settable float > 0)               from the phase (1: as configured); ValueError otherwise
 ``context`` (settable int)         the context label in force, set before every trial from
                                    the phase (:meth:`Config.context_of`; always 0 for a
                                    learner of one label); ValueError outside its labels
@@ -112,6 +114,14 @@ class SampleAndHold:
     @learning.setter
     def learning(self, on: bool) -> None:
         self.learner.learning = on
+
+    @property
+    def learning_rate_scale(self) -> float:
+        return self.learner.learning_rate_scale
+
+    @learning_rate_scale.setter
+    def learning_rate_scale(self, scale: float) -> None:
+        self.learner.learning_rate_scale = scale
 
     @property
     def context(self) -> int:

@@ -174,6 +174,7 @@ def run_trial(cfg: Config, phase: Phase, arm, pd, learner, trial: int = 0, *,
         if phase.reset_cerebellum:
             learner.reset()
         learner.learning = phase.learning
+        learner.learning_rate_scale = phase.learning_rate_scale
         learner.context = cfg.context_of(phase)
         learner.start_trial(steps)
 

@@ -8,6 +8,7 @@ module does not import torch or BindsNET.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Literal
 
@@ -15,11 +16,14 @@ from plant import Disturbance, PlantParams
 from plant.errors import ParameterError
 from plant.trajectory import Trajectory
 
-__all__ = ["Controller", "MAX_NAME", "MAX_TRIALS", "Phase"]
+__all__ = ["Controller", "MAX_LEARNING_RATE_SCALE", "MAX_NAME", "MAX_TRIALS", "Phase"]
 
 Controller = Literal["pd", "pd+ff", "ff"]
 MAX_NAME = 100  #: longest experiment or phase name [characters]
 MAX_TRIALS = 1_000_000  #: most trials in one phase (metrics.json holds every trial's numbers)
+#: largest ``learning_rate_scale``: a faster rule than 100 times the configured one is a typo
+#: more often than an experiment (and the SNN's weights then jump by their whole range per spike)
+MAX_LEARNING_RATE_SCALE = 100.0
 
 
 def _raise_if(problems: list[tuple[str, str]]) -> None:
@@ -66,6 +70,13 @@ class Phase:
     ``copy_context``); None: it starts where that label last was. Ignored, as the labels are, by
     a learner of one label.
 
+    ``learning_rate_scale``: the learner's learning rates times this for the phase's trials (the
+    SNN's ``nu0`` and ``nu1`` together, so the rule's drift balance holds; the adaptive filter's
+    ``beta_pa_per_s``; ILC's ``gain_p``): a block of slower learning after a fast one (an annealed
+    rate, as LMS practice lowers its step size once near the optimum, so that the weights at the
+    end average the last trials rather than follow the last one). 1: the configured rates. Only
+    with learning on.
+
     ``undisturbed_twin``: a disturbed trial is first run without its torque from the same learner
     state, which is then put back (the disturbance metrics, peak deviation and recovery, are
     against it); false: no twin, no disturbance metrics, the same trial otherwise (a load on from
@@ -85,9 +96,18 @@ class Phase:
     context: int = 0
     context_from: int | None = None
     undisturbed_twin: bool = True
+    learning_rate_scale: float = 1.0
 
     def __post_init__(self):
         p = []
+        scale = self.learning_rate_scale
+        if not (isinstance(scale, (int, float)) and not isinstance(scale, bool)
+                and math.isfinite(scale) and 0.0 < scale <= MAX_LEARNING_RATE_SCALE):
+            p.append(("learning_rate_scale", f"must be a number in (0, {MAX_LEARNING_RATE_SCALE:g}] (1: the "
+                                             f"configured rates), got {scale!r}"))
+        elif scale != 1.0 and not self.learning:
+            p.append(("learning_rate_scale", f"is {scale!r} but the phase does not learn (learning: false); "
+                                             "leave it at 1 or set learning: true"))
         if not isinstance(self.undisturbed_twin, bool):
             p.append(("undisturbed_twin", f"must be true or false, got {self.undisturbed_twin!r}"))
         if self.context_from is not None and not (isinstance(self.context_from, int)

@@ -44,8 +44,9 @@ def _paragraph(text: str) -> str:
     return " ".join(text.split())
 
 
-def summary_table(metrics: dict) -> str:
-    """A plain-text table of every phase's last trial and the summary ratios."""
+def summary_table(metrics: dict, cycles: dict[str, int] | None = None) -> str:
+    """A plain-text table of every phase's last trial and the summary ratios (``cycles``: as in
+    :func:`rising_curves`)."""
     rows = [("phase", "controller", "learning", "trials", "last RMSE [deg]", "last max |e| [deg]")]
     for name, pm in metrics["phases"].items():
         if not pm["rmse_deg"]:
@@ -66,24 +67,30 @@ def summary_table(metrics: dict) -> str:
     from .protocols import protocol_lines  # not at the top: --help imports nothing heavy
 
     lines.extend(protocol_lines(metrics.get("protocol")))
-    lines.extend(rising_curves(metrics))
+    lines.extend(rising_curves(metrics, cycles=cycles))
     return "\n".join(lines)
 
 
-def rising_curves(metrics: dict, trials: int = 3) -> list[str]:
+def rising_curves(metrics: dict, trials: int = 3, cycles: dict[str, int] | None = None,
+                  margin: float = 0.02) -> list[str]:
     """A warning per learning phase that ended worse than it began: the mean RMSE of its last
     ``trials`` trials above its first trial's (a learner diverging: an ILC gain outside the
     convergence condition, a learning rate too high; a diverging loop saturates, so its curve
-    need not rise monotonically)."""
+    need not rise monotonically). ``cycles``: phase name -> the number of references its trials
+    cycle through (mixed training); for such a phase the mean of its last cycle is compared
+    with the mean of its first, since one reference's trial is not another's. ``margin``: how
+    much worse counts (a converged learner's last trials scatter about where it began by less)."""
     out = []
     for name, pm in metrics["phases"].items():
         curve = pm["rmse_deg"]
-        if not pm["learning"] or len(curve) <= trials:
+        n = (cycles or {}).get(name, 1)
+        if not pm["learning"] or len(curve) <= (trials if n == 1 else 2 * n - 1):
             continue
-        last = sum(curve[-trials:]) / trials
-        if last > curve[0]:
-            out.append(f"warning: phase {name!r} ended worse than it began (first trial {curve[0]:.3f} deg, mean "
-                       f"of its last {trials} {last:.3f} deg): is the learner diverging?")
+        first, last = (curve[0], sum(curve[-trials:]) / trials) if n == 1 else (sum(curve[:n]) / n, sum(curve[-n:]) / n)
+        if last > first * (1.0 + margin):
+            began = f"first trial {first:.3f} deg" if n == 1 else f"mean of its first {n} trials {first:.3f} deg"
+            out.append(f"warning: phase {name!r} ended worse than it began ({began}, mean "
+                       f"of its last {trials if n == 1 else n} {last:.3f} deg): is the learner diverging?")
     return out
 
 
@@ -205,7 +212,7 @@ def _run(cfg, run_dir: Path, config_path: str, resume: bool) -> int:
     except RunInterrupted as err:
         print(f"interrupted: {err}", file=sys.stderr)
         return err.exit_status
-    print(summary_table(metrics))
+    print(summary_table(metrics, {ph.name: len(ph.references) for ph in cfg.phases if ph.references}))
     print(f"run directory: {run_dir}")
     return 0
 

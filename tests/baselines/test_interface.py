@@ -178,3 +178,34 @@ def test_a_shared_part_learns_as_one_learner_in_one_context_and_carries_half_ove
         np.testing.assert_array_equal(fresh.weights()[name], value)
     with pytest.raises(Exception, match="context_shared"):
         params_cls(context_shared=True)
+
+
+@pytest.mark.parametrize("cls, params_cls", LEARNERS)
+def test_learning_rate_scale_scales_what_is_learned(cls, params_cls):
+    # inputs that do not depend on the command: both updates (LMS, and ILC's u + L e) are linear
+    # in their rate from zero, so a quarter of the rate learns a quarter of the weights, and the
+    # scale back at 1 learns what the configured rate does
+    def learned(*scales):
+        learner = cls(params_cls(), dt_ms=1.0, seed=7)
+        learner.learning = True
+        for scale in scales:
+            learner.learning_rate_scale = scale
+        for _ in range(2):
+            learner.reset()
+            learner.start_trial(300)
+            for k in range(300):
+                learner.step((0.3 * np.sin(k / 40), 0.3 / 0.04 * np.cos(k / 40)), (0.0, 0.0),
+                             0.5 * np.sin(k / 25), 5e3 * np.sin(k / 25))
+            learner.end_trial()
+        return learner.weights()
+
+    full, quarter, back = learned(1.0), learned(0.25), learned(0.25, 1.0)
+    assert any(np.abs(w).max() > 0 for w in full.values())  # it learned something
+    for name, w in full.items():
+        np.testing.assert_allclose(quarter[name], 0.25 * w, rtol=1e-9, atol=1e-12 * max(np.abs(w).max(), 1.0))
+        np.testing.assert_array_equal(back[name], w)
+    learner = cls(params_cls(), dt_ms=1.0, seed=7)
+    for bad in (0, -0.5, float("nan"), True):
+        with pytest.raises(ValueError, match="learning_rate_scale"):
+            learner.learning_rate_scale = bad
+    assert learner.learning_rate_scale == 1.0

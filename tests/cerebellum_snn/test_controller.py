@@ -391,3 +391,30 @@ def test_state_dict_resumes_exactly_with_noise():
     assert np.array_equal(ua, ub) and np.array_equal(sa["pk"], sb["pk"])
     assert torch.equal(a.gr_pk_weights, b.gr_pk_weights)
     assert not np.array_equal(sa["pk"], sc["pk"])  # without the noise state it does not continue
+
+
+@pytest.mark.parametrize("engine", ["fused", "bindsnet"])
+def test_learning_rate_scale_scales_every_weight_change(engine):
+    # GR spikes follow the mossy fibres and IO spikes the teaching error, neither the weights,
+    # so from the same seed both see the same spikes: Eqs. 1-3 are linear in (nu0, nu1), and at
+    # a quarter of both rates every weight moves by a quarter as far
+    def learned(scale, back_to_one=False):
+        ctrl = CerebellarController(CerebellumParams(), seed=3)
+        ctrl.use_engine(engine)
+        ctrl.learning = True
+        ctrl.learning_rate_scale = scale
+        if back_to_one:
+            ctrl.learning_rate_scale = 1.0
+        w0 = ctrl.gr_pk_weights.clone()
+        drive(ctrl, 400, error=lambda n: 0.9 * np.sin(2 * np.pi * n / 250.0))
+        return (ctrl.gr_pk_weights - w0).double()
+
+    full, quarter = learned(1.0), learned(0.25)
+    assert full.abs().max() > 0.05  # the rule moved the weights by a visible amount
+    assert torch.allclose(quarter, 0.25 * full, rtol=0, atol=2e-6)
+    assert torch.equal(learned(0.25, back_to_one=True), full)  # 1 again: the configured rates exactly
+    ctrl = CerebellarController(CerebellumParams(), seed=3)
+    for bad in (0.0, -1.0, float("nan"), float("inf")):
+        with pytest.raises(ValueError, match="learning_rate_scale"):
+            ctrl.learning_rate_scale = bad
+    assert ctrl.learning_rate_scale == 1.0

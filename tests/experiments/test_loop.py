@@ -65,6 +65,7 @@ class StubLearner:
 
     def __init__(self):
         self.learning = False
+        self.learning_rate_scale = 1.0
         self.ticks = 0
         self.calls = []  # (desired, measured, teaching_error, feedback_pa, returned u_ff)
         self.events = []
@@ -79,6 +80,7 @@ class StubLearner:
 
     def start_trial(self, steps):
         self.events.append(("start_trial", steps))
+        self.scale_at_start = self.learning_rate_scale
 
     def step(self, desired, measured, teaching_error, feedback_pa):
         u = self.command(self.ticks)
@@ -229,3 +231,13 @@ def test_fused_equals_network_run_over_10_s_in_the_closed_loop():
     assert a.raster["io"].sum() > 1000 and a.raster["pk"].sum() > 10_000
     assert (wa - w0).abs().max() > 0.01
     assert np.abs(a.series["u_ff_kpa"]).max() > 1.0 and np.abs(a.series["measured_deg"]).max() > 10.0
+
+
+def test_each_trial_tells_the_learner_its_phase_learning_rate_scale():
+    cfg = load_config(REPO / "configs" / "ff_pd.yaml", ["trajectory.duration_s=0.1"])
+    arm, pd = PamArm(cfg.plant, dt_s=cfg.dt_s), PDController(cfg.pd, dt_s=cfg.dt_s)
+    learner = StubLearner()
+    run_trial(cfg, Phase("slow", "pd+ff", True, 1, learning_rate_scale=0.3), arm, pd, learner)
+    assert learner.scale_at_start == 0.3  # set before the trial's first tick
+    run_trial(cfg, Phase("test", "ff", False, 1), arm, pd, learner)
+    assert learner.scale_at_start == 1.0  # a phase without one: the configured rates again

@@ -144,6 +144,12 @@ BAD_FILES = [
      "phases.1.name: duplicate phase name 'a'"),
     ("learning without the cerebellum", "phases:\n  - {name: a, controller: pd, learning: true}\n",
      "phases.0.learning: must be false with controller 'pd'"),
+    ("learning rate scaled in a phase that does not learn",
+     "phases:\n  - {name: a, controller: pd+ff, learning_rate_scale: 0.25}\n",
+     "phases.0.learning_rate_scale: is 0.25 but the phase does not learn (learning: false)"),
+    ("learning rate scale of zero",
+     "phases:\n  - {name: a, controller: pd+ff, learning: true, learning_rate_scale: 0}\n",
+     "phases.0.learning_rate_scale: must be a number in (0, 100]"),
     ("YAML syntax error", "name: x\ntrajectory: {amplitude_deg: 3\nseed: 1\n", "YAML syntax error at line"),
     ("empty file", "# nothing here\n", "is empty"),
     ("not a mapping", "- a\n- b\n", "must be a mapping of keys, got a list"),
@@ -220,3 +226,20 @@ def test_resume_refuses_what_cannot_be_resumed(tmp_path, capsys):
     with pytest.raises(SystemExit) as exc:
         run_cli.main(["cfg.yaml", "--resume", str(tmp_path)])
     assert exc.value.code == 2
+
+
+def test_a_mixed_phase_is_judged_cycle_by_cycle():
+    from experiments.run import rising_curves
+
+    def metrics(curve):
+        return {"phases": {"mix": {"learning": True, "rmse_deg": curve}}}
+
+    # four references of different difficulty, learned: the last trial is a harder one than the first
+    steady = [0.2, 0.5, 0.3, 0.6, 0.2, 0.5, 0.3, 0.55]
+    assert rising_curves(metrics(steady))  # trial by trial it looks like divergence (0.2 -> 0.45)
+    assert rising_curves(metrics(steady), cycles={"mix": 4}) == []  # cycle by cycle: 0.400 -> 0.388
+    rising = [0.2, 0.5, 0.3, 0.6, 0.4, 0.7, 0.5, 0.8]
+    (warning,) = rising_curves(metrics(rising), cycles={"mix": 4})
+    assert "mean of its first 4 trials 0.400 deg, mean of its last 4 0.600 deg" in warning
+    assert rising_curves(metrics(rising[:7]), cycles={"mix": 4}) == []  # under two cycles: no verdict
+    assert rising_curves(metrics([0.228, 0.2, 0.2285, 0.2285, 0.2285])) == []  # converged: within 2 %
