@@ -346,6 +346,20 @@ def test_protocol_configs_use_the_main_jobs_model(path):
         assert other["phases"] == span["phases"] and other["cerebellum"] == span["cerebellum"]
         assert other["adaptive_filter"] == span["adaptive_filter"]  # the clip it writes for both learners
         other["cerebellum"], other["adaptive_filter"] = main["cerebellum"], main["adaptive_filter"]
+    if path.stem == "generalize_mixed_anneal":  # generalize_mixed.yaml on generalize_pk800.yaml's model,
+        # the reference 100 ms ahead, and the same mixed trials again at a quarter of the rates
+        model = [f"cerebellum.sizes.{k}=800" for k in ("pk", "io", "dcn")] + [
+            "cerebellum.sizes.gr=1000", "cerebellum.encoding.rf_width=1.5", "feedforward_clip=trained",
+            "feedforward_preview_ms=100.0"]
+        mixed = to_plain(load_config(REPO / "configs" / "protocols" / "generalize_mixed.yaml", model))
+        pk800 = to_plain(load_config(REPO / "configs" / "protocols" / "generalize_pk800.yaml"))
+        assert {k: v for k, v in other["cerebellum"].items() if k != "encoding"} == {
+            k: v for k, v in pk800["cerebellum"].items() if k != "encoding"}
+        anneal = {**mixed["phases"][0], "name": "anneal", "trials": 20, "learning_rate_scale": 0.25}
+        assert other["phases"] == [mixed["phases"][0], anneal, *mixed["phases"][1:]]
+        assert other["cerebellum"] == mixed["cerebellum"] and other["adaptive_filter"] == mixed["adaptive_filter"]
+        assert other["feedforward_preview_ms"] == cfg.cerebellum.decoding.filter_tau_ms  # the filter's lag
+        other["cerebellum"], other["adaptive_filter"] = main["cerebellum"], main["adaptive_filter"]
     for key in ("dt_ms", "trajectory", "plant", "pd", "teaching", "cerebellum", "adaptive_filter", "ilc", "runtime"):
         assert main[key] == other[key], key
     assert cfg.protocol.kind != "none"
