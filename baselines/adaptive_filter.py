@@ -348,6 +348,18 @@ class AdaptiveFilter:
             p[end_raw:end_lp] = state.ravel()
         return p
 
+    def warm_up(self, desired: tuple[float, float], measured: tuple[float, float], steps: int) -> None:
+        """Run ``steps`` steps on held inputs with learning off and no teaching error, then put
+        learning back as it was: the delay lines and the filter bank's low-passes reach that
+        state's values before a trial, instead of starting from zero. The weights do not change."""
+        learning = self._learning
+        self._learning = False
+        try:
+            for _ in range(int(steps)):
+                self.step(desired, measured, 0.0, 0.0)
+        finally:
+            self._learning = learning
+
     def step(self, desired: tuple[float, float], measured: tuple[float, float], teaching_error: float,
              feedback_pa: float) -> float:
         """Advance one step: basis, weight update (if learning), command.

@@ -235,6 +235,10 @@ class IterativeLearningController:
         return (f"ILC: {self.trials_completed} trials completed, command finite: "
                 f"{bool(np.isfinite(self._bank.active).all())}, last error RMS {self.last_error_rms:.6g}")
 
+    def warm_up(self, desired: tuple[float, float], measured: tuple[float, float], steps: int) -> None:
+        """Nothing: ILC holds no state that runs between its trials (its command is one value per
+        tick of the trial, replayed from the trial's start)."""
+
     def start_trial(self, steps: int) -> None:
         """Begin a trial of ``steps`` ticks (also does :meth:`reset`'s work).
 

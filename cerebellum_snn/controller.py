@@ -246,6 +246,20 @@ class CerebellarController:
         with torch.no_grad():
             w[of_label == target] = w[of_label == source]
 
+    def warm_up(self, desired: tuple[float, float], measured: tuple[float, float], steps: int) -> None:
+        """Run ``steps`` steps on held inputs with plasticity off and no teaching error, then put
+        plasticity back as it was: the network, its delay lines and the decoder reach the
+        operating point of that state before a trial (a cerebellum that keeps running while the
+        arm is held at its start), instead of starting from rest with a zero command. The
+        weights do not change; the random streams advance."""
+        learning = self.learning
+        self.learning = False
+        try:
+            for _ in range(int(steps)):
+                self.step(desired, measured, 0.0)
+        finally:
+            self.learning = learning
+
     # ------------------------------------------------------------------ one step
     def step(
         self,

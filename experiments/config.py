@@ -35,6 +35,7 @@ from .protocols import Protocol, protocol_problems
 Feedforward = Literal["snn", "adaptive_filter", "ilc"]
 
 DT_MS_RANGE = (1e-3, 10.0)  #: [ms] the allowed tick
+MAX_WARMUP_MS = 10_000.0  #: [ms] the longest ``feedforward_warmup_ms`` (more than a trial is rarely meant)
 _NAME_RE = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.\-]*")
 
 
@@ -108,6 +109,12 @@ class Config:
     #: t + this (a feed-forward controller knows the reference ahead; past the trial's end the
     #: reference's formula runs on). The PD, the teaching signal and the errors stay at t. 0: none
     feedforward_preview_ms: float = 0.0
+    #: [ms] before every trial the learner runs this long on the trial's first desired state
+    #: (with the preview, as the loop hands it) and the arm held at rest at its start angle,
+    #: learning off and its command not applied: it starts the trial at that state's operating
+    #: point (a cerebellum that keeps running while the arm is held) instead of from rest with a
+    #: zero command. 0: none. A whole number of dt_ms, at most MAX_WARMUP_MS
+    feedforward_warmup_ms: float = 0.0
     #: ``trained``: the learner's state inputs are clipped to the span its learning phases' desired
     #: states reach (their angle and velocity, minimum to maximum), written into
     #: ``cerebellum.encoding`` and ``adaptive_filter`` (``angle_clip_rad``, ``velocity_clip_rad_s``)
@@ -252,6 +259,10 @@ class Config:
                                                f"every tick), got {period}"))
         if not self.feedforward_preview_ms >= 0.0:
             p.append(("feedforward_preview_ms", f"must be >= 0 ms (0: no preview), got {self.feedforward_preview_ms}"))
+        warm = self.feedforward_warmup_ms
+        if not (warm == 0.0 or (0.0 < warm <= MAX_WARMUP_MS and _is_whole(warm / self.dt_ms))):
+            p.append(("feedforward_warmup_ms", f"must be a whole number of dt_ms = {self.dt_ms} ms ticks in "
+                                               f"[0, {MAX_WARMUP_MS:g}] ms (0: no warm-up), got {warm}"))
         if self.feedforward != "snn" and self.cerebellum.init_weights is not None:
             p.append(("cerebellum.init_weights", f"is the SNN's starting weights; feedforward is {self.feedforward!r}"))
         return p

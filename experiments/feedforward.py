@@ -19,6 +19,8 @@ never ask which one they have:
                                    learner of one label); ValueError outside its labels
 ``copy_context(source, target)``   label ``target``'s map becomes label ``source``'s (a
                                    phase's ``context_from``)
+``warm_up(desired, measured,       before a trial (``feedforward_warmup_ms``): run that many
+steps)``                           ticks on held inputs, learning off, command not applied
 ``start_trial(steps)``             before the first tick of a trial of ``steps`` ticks
 ``step(desired, measured,          one tick: (angle [rad], velocity [rad/s]) twice, the
 teaching_error, feedback_pa)``     dimensionless teaching signal, the PD command [Pa];
@@ -134,6 +136,9 @@ class SampleAndHold:
     def reset(self) -> None:
         self.learner.reset()
         self._restart()
+
+    def warm_up(self, desired, measured, steps: int) -> None:
+        self.learner.warm_up(desired, measured, steps)  # on held inputs: every tick is the same
 
     def start_trial(self, steps: int) -> None:
         self.learner.start_trial(steps)

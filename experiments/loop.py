@@ -15,10 +15,13 @@ with u_fb = u_pd in modes pd and pd+ff and 0 in ff, tau_ext the phase's disturba
 ``feedforward_preview_ms`` (0 by default: q_p = q_d): a feed-forward controller may know the
 reference ahead; near a trial's end it sees the reference's formula run on past it. The
 tracking error of tick k is q_d(t) - q(t), and so are the PD's and the teaching signal's errors.
-The learner is any feed-forward learner of :mod:`experiments.feedforward`; the loop calls
-``start_trial`` before the first tick and ``end_trial`` after the last one of a finished trial,
-and never asks which learner it has. Sensorimotor delays live in the learner (ring buffers),
-never in the plant.
+With ``feedforward_warmup_ms: W`` the learner is first stepped W/dt times on the first tick's
+desired state (q_p(0), qdot_p(0)) with the arm held at rest at its start angle, learning off and
+its command not applied (``warm_up``): the trial starts from that state's operating point rather
+than from a network at rest. The learner is any feed-forward learner of
+:mod:`experiments.feedforward`; the loop calls ``start_trial`` before the first tick and
+``end_trial`` after the last one of a finished trial, and never asks which learner it has.
+Sensorimotor delays live in the learner (ring buffers), never in the plant.
 """
 
 from __future__ import annotations
@@ -176,11 +179,15 @@ def run_trial(cfg: Config, phase: Phase, arm, pd, learner, trial: int = 0, *,
         learner.learning = phase.learning
         learner.learning_rate_scale = phase.learning_rate_scale
         learner.context = cfg.context_of(phase)
-        learner.start_trial(steps)
 
     ref_q, ref_v = ref = reference(traj, steps, dt_s)
     lead_s = cfg.feedforward_preview_ms * 1e-3
     ff_q, ff_v = reference(traj, steps, dt_s, lead_s) if lead_s else ref  # what the learner is told
+    if use_ff:
+        warm_steps = round(cfg.feedforward_warmup_ms / cfg.dt_ms)
+        if warm_steps:  # the first tick's desired state, the arm held at rest where it starts
+            learner.warm_up((ff_q[0], ff_v[0]), (traj.start_rad, 0.0), warm_steps)
+        learner.start_trial(steps)
     trace = TrialTrace(steps, dt_s, ref, cfg.plant_of(phase).chamber.atmospheric_pressure_pa)
     raster_steps = min(steps, round(cfg.recording.raster_window_s / dt_s)) if use_ff else 0
     raster = {}

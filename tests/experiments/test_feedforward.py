@@ -38,7 +38,7 @@ phases:
   - {{name: test_ff,     controller: ff,    learning: false, trials: 1}}
 """
 LEARNERS = ("snn", "adaptive_filter", "ilc")
-INTERFACE = ("reset", "start_trial", "step", "end_trial", "state_dict", "load_state_dict", "weights",
+INTERFACE = ("reset", "warm_up", "start_trial", "step", "end_trial", "state_dict", "load_state_dict", "weights",
              "state_summary")
 
 

@@ -78,6 +78,9 @@ class StubLearner:
     def reset(self):
         self.events.append("reset")
 
+    def warm_up(self, desired, measured, steps):
+        self.events.append(("warm_up", desired, measured, steps))
+
     def start_trial(self, steps):
         self.events.append(("start_trial", steps))
         self.scale_at_start = self.learning_rate_scale
@@ -241,3 +244,21 @@ def test_each_trial_tells_the_learner_its_phase_learning_rate_scale():
     assert learner.scale_at_start == 0.3  # set before the trial's first tick
     run_trial(cfg, Phase("test", "ff", False, 1), arm, pd, learner)
     assert learner.scale_at_start == 1.0  # a phase without one: the configured rates again
+
+
+@pytest.mark.parametrize("preview_ms", [0.0, 100.0])
+def test_a_warm_up_runs_the_learner_on_the_first_desired_state_before_the_trial(preview_ms):
+    cfg = load_config(REPO / "configs" / "ff_pd.yaml", ["trajectory.duration_s=0.1", "feedforward_warmup_ms=250",
+                                                         f"feedforward_preview_ms={preview_ms}"])
+    arm, pd = PamArm(cfg.plant, dt_s=cfg.dt_s), PDController(cfg.pd, dt_s=cfg.dt_s)
+    learner = StubLearner()
+    run_trial(cfg, Phase("p", "ff", False, 1), arm, pd, learner)
+    traj = cfg.trajectory  # the shipped sine: q_d(t) = A sin(w t), qdot_d = A w cos(w t)
+    a, w, lead = math.radians(traj.amplitude_deg), 2 * math.pi * traj.frequency_hz, preview_ms * 1e-3
+    (_, desired, measured, steps), start = learner.events[1], learner.events[2]
+    assert learner.events[0] == "reset" and start == ("start_trial", 100)  # then the trial's own ticks
+    assert steps == 250 and measured == (traj.start_rad, 0.0)  # the arm held at rest where it starts
+    assert desired == pytest.approx((a * math.sin(w * lead), a * w * math.cos(w * lead)), abs=1e-12)
+    assert learner.ticks == 100  # the warm-up's ticks are not the trial's: it went through warm_up only
+    run_trial(dataclasses.replace(cfg, feedforward_warmup_ms=0.0), Phase("q", "ff", False, 1), arm, pd, learner)
+    assert not any(e[0] == "warm_up" for e in learner.events[3:] if isinstance(e, tuple))  # 0: none

@@ -202,6 +202,8 @@ phases:
     ("{name: b, controller: pd+ff, references: [{duration_s: 0.4}, {duration_s: 0.8}]}",
      "phases.1.references.1.duration_s"),
     ("{name: b, controller: pd, disturbance: {kind: wobble, torque_n_m: 1.0}}", "phases.1.disturbance.kind"),
+    ("{name: b, controller: pd+ff, feedforward_warmup_ms: 500}", "phases.1.feedforward_warmup_ms"),
+    ("{name: b, controller: pd+ff, learning_rate_scale: 0.5}", "phases.1.learning_rate_scale"),
 ])
 def test_bad_phase_blocks_exit_2_naming_the_dotted_key(tmp_path, capsys, phase, key):
     path = _write(tmp_path, f"phases:\n  - {{name: a, controller: pd}}\n  - {phase}\n")
@@ -360,6 +362,12 @@ def test_protocol_configs_use_the_main_jobs_model(path):
         assert other["cerebellum"] == mixed["cerebellum"] and other["adaptive_filter"] == mixed["adaptive_filter"]
         assert other["feedforward_preview_ms"] == cfg.cerebellum.decoding.filter_tau_ms  # the filter's lag
         other["cerebellum"], other["adaptive_filter"] = main["cerebellum"], main["adaptive_filter"]
+    if path.stem == "generalize_mixed_warm":  # generalize_mixed_anneal.yaml with a warm-up before every trial
+        anneal = to_plain(load_config(REPO / "configs" / "protocols" / "generalize_mixed_anneal.yaml"))
+        assert other["feedforward_warmup_ms"] == 5 * cfg.cerebellum.decoding.filter_tau_ms  # the filter settles
+        other["feedforward_warmup_ms"], other["name"] = anneal["feedforward_warmup_ms"], anneal["name"]
+        assert other == anneal and yaml.safe_load(path.read_text())["name"] == path.stem
+        return
     for key in ("dt_ms", "trajectory", "plant", "pd", "teaching", "cerebellum", "adaptive_filter", "ilc", "runtime"):
         assert main[key] == other[key], key
     assert cfg.protocol.kind != "none"

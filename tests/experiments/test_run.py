@@ -150,6 +150,8 @@ BAD_FILES = [
     ("learning rate scale of zero",
      "phases:\n  - {name: a, controller: pd+ff, learning: true, learning_rate_scale: 0}\n",
      "phases.0.learning_rate_scale: must be a number in (0, 100]"),
+    ("warm-up not a whole number of ticks", "feedforward_warmup_ms: 0.5\n",
+     "feedforward_warmup_ms: must be a whole number of dt_ms = 1.0 ms ticks in [0, 10000] ms"),
     ("YAML syntax error", "name: x\ntrajectory: {amplitude_deg: 3\nseed: 1\n", "YAML syntax error at line"),
     ("empty file", "# nothing here\n", "is empty"),
     ("not a mapping", "- a\n- b\n", "must be a mapping of keys, got a list"),
