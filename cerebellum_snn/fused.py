@@ -472,18 +472,17 @@ class FusedEngine:
         self._x_np = [t.numpy()[0] for t in self._x_t]
         lo, hi = rule.bounds
         self._scal = np.array(
-            [cn.gr.dt.item(), *rule.trace_decays.reshape(2).tolist(), rule.nu0, -rule.nu1, lo, hi], dtype=np.float32
+            [cn.gr.dt.item(), *rule.trace_decays.reshape(2).tolist(), 0.0, 0.0, lo, hi], dtype=np.float32
         )
         # (float32 of the float64 values, as torch casts a Python scalar for a float32 tensor;
-        # the decays are already float32)
+        # the decays are already float32; the two rates are written by set_rule_rates below)
         self._ints = np.zeros(17, dtype=np.int64)
         # GR->PK and MF->DCN by their own class: BindsNET's dense product or the event-driven sum
         self._ints[_EVENT_GR_PK] = type(cn.gr_pk) is EventSumConnection
         self._ints[_EVENT_MF_DCN] = type(cn.mf_dcn) is EventSumConnection
         self._ints[[_N_GR, _N_PK, _N_DCN]] = sizes
-        self._ints[_DO_LTP] = bool(rule.nu0)
-        self._ints[_DO_LTD] = bool(rule.nu1)
         self._ints[_N_MF] = n_mf
+        self.set_rule_rates()  # nu0, -nu1 and whether each part of the rule runs
         self._empty = np.zeros((1, 0), dtype=np.float32)
         self._count = np.zeros(n_gr, dtype=np.int64)
         self._io_idx = np.zeros(cn.pk.n, dtype=np.int64)
@@ -498,8 +497,9 @@ class FusedEngine:
         return self._F
 
     def set_rule_rates(self) -> None:
-        """Read the rule's ``nu0`` and ``nu1`` again (a controller scaled them: a phase's
-        ``learning_rate_scale``); the next step uses them. The bounds and decays are unchanged."""
+        """Read the rule's ``nu0`` and ``nu1`` (on construction, and again when a controller
+        scaled them: a phase's ``learning_rate_scale``); the next step uses them. The bounds and
+        decays are unchanged."""
         rule = self.cn.gr_pk.update_rule
         self._scal[_NU0] = rule.nu0
         self._scal[_NEG_NU1] = -rule.nu1

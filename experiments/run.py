@@ -84,13 +84,14 @@ def rising_curves(metrics: dict, trials: int = 3, cycles: dict[str, int] | None 
     for name, pm in metrics["phases"].items():
         curve = pm["rmse_deg"]
         n = (cycles or {}).get(name, 1)
-        if not pm["learning"] or len(curve) <= (trials if n == 1 else 2 * n - 1):
+        head, tail = (1, trials) if n == 1 else (n, n)  # the trials compared at each end
+        if not pm["learning"] or len(curve) < head + tail:
             continue
-        first, last = (curve[0], sum(curve[-trials:]) / trials) if n == 1 else (sum(curve[:n]) / n, sum(curve[-n:]) / n)
+        first, last = sum(curve[:head]) / head, sum(curve[-tail:]) / tail
         if last > first * (1.0 + margin):
-            began = f"first trial {first:.3f} deg" if n == 1 else f"mean of its first {n} trials {first:.3f} deg"
+            began = f"first trial {first:.3f} deg" if head == 1 else f"mean of its first {head} trials {first:.3f} deg"
             out.append(f"warning: phase {name!r} ended worse than it began ({began}, mean "
-                       f"of its last {trials if n == 1 else n} {last:.3f} deg): is the learner diverging?")
+                       f"of its last {tail} {last:.3f} deg): is the learner diverging?")
     return out
 
 

@@ -217,28 +217,23 @@ def test_a_warm_up_leaves_the_filter_bank_at_the_held_inputs_steady_state():
     params = AdaptiveFilterParams(basis="filters")
     tau_ms = max(params.filter_time_constants_ms)
     held, rest = (0.2, 0.5), (0.2, 0.0)
-    first = {}
-    for hold_ms in (10 * tau_ms, 20 * tau_ms):
+
+    def first_command(hold_ms):
+        """Learn something first (past the olive's delay, so the command is not zero), reset,
+        warm up for hold_ms (none: a cold start), and return the next trial's first command."""
         af = AdaptiveFilter(params, dt_ms=1.0, seed=0)
         af.learning = True
         af.start_trial(400)
-        for k in range(400):  # learn something first (past the olive's delay), so the command is not zero
+        for k in range(400):
             af.step(held, rest, 0.5, 0.0)
         af.end_trial()
         w = {k: v.copy() for k, v in af.weights().items()}
         af.reset()
-        af.warm_up(held, rest, round(hold_ms))
-        assert af.learning is True and all(np.array_equal(v, w[k]) for k, v in af.weights().items())
+        if hold_ms:
+            af.warm_up(held, rest, round(hold_ms))
+            assert af.learning is True and all(np.array_equal(v, w[k]) for k, v in af.weights().items())
         af.start_trial(400)
-        first[hold_ms] = af.step(held, rest, 0.0, 0.0)
-    cold = AdaptiveFilter(params, dt_ms=1.0, seed=0)
-    cold.learning = True
-    cold.start_trial(400)
-    for k in range(400):
-        cold.step(held, rest, 0.5, 0.0)
-    cold.end_trial()
-    cold.reset()
-    cold.start_trial(400)
-    u_cold = cold.step(held, rest, 0.0, 0.0)
-    u10, u20 = first[10 * tau_ms], first[20 * tau_ms]
+        return af.step(held, rest, 0.0, 0.0)
+
+    u10, u20, u_cold = first_command(10 * tau_ms), first_command(20 * tau_ms), first_command(0)
     assert abs(u10 - u20) <= 1e-4 * abs(u20) and abs(u_cold - u20) > 0.05 * abs(u20)
