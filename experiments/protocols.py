@@ -197,7 +197,16 @@ def _adaptation(cfg, metrics: dict) -> dict:
     }
 
 
+def _mean(metrics: dict, name: str) -> float | None:
+    values = metrics["phases"].get(name, {}).get("rmse_deg")
+    return sum(values) / len(values) if values else None
+
+
 def _generalize(cfg, metrics: dict) -> dict:
+    """One row per reference a test phase (learning off, one reference) runs: PD alone, PD + learner
+    and the learner alone on it, each the mean RMSE over its phase's trials. With learning off the
+    trials of a phase differ only in their noise (spikes, draws), so a phase of several trials
+    measures the learner, where one trial measures the learner and one noise realisation."""
     trained = {(ref, cfg.plant_of(ph)) for ph in cfg.phases if ph.learning for ref in cfg.references_of(ph)}
     rows: dict = {}
     for ph in cfg.phases:
@@ -208,7 +217,8 @@ def _generalize(cfg, metrics: dict) -> dict:
                                       "phases": [], "pd_rmse_deg": None, "pd_ff_rmse_deg": None, "ff_rmse_deg": None})
         row["phases"].append(ph.name)
         key = {"pd": "pd_rmse_deg", "pd+ff": "pd_ff_rmse_deg", "ff": "ff_rmse_deg"}[ph.controller]
-        row[key] = _last(metrics, ph.name)
+        row[key] = _mean(metrics, ph.name)
+        row.setdefault("trials", {})[ph.controller] = len(metrics["phases"].get(ph.name, {}).get("rmse_deg", []))
     out = []
     for row in rows.values():
         pd = row["pd_rmse_deg"]
@@ -293,6 +303,9 @@ def protocol_lines(summary: dict | None) -> list[str]:
             f"(<= {s['band']:g}x pre-change): {_f(s['washout_trials'], 'd')}",
         ]
     elif kind == "generalize":
+        most = max((n for r in summary["references"] for n in r.get("trials", {}).values()), default=1)
+        if most > 1:
+            lines.append("  (each RMSE the mean over its test phase's trials)")
         lines.append(f"  {'reference':<44} {'trained':>7} {'PD':>7} {'PD+FF':>7} {'FF':>7} {'PD+FF/PD':>9} "
                      f"{'FF/PD':>7}")
         for r in summary["references"]:

@@ -193,6 +193,24 @@ phases:
     assert b["reference"] == "sine 0.5 Hz 20 deg" and b["phases"] == ["pd_b", "ff_b", "pdff_b"]
 
 
+def test_generalize_summary_takes_the_mean_of_a_test_phase_of_several_trials(tmp_path):
+    # learning off, the trials of a test phase are repeats that differ only in their noise: the
+    # row is their mean (one trial: that trial), not the last repeat
+    cfg = load_config(_write(tmp_path, """\
+protocol: {kind: generalize}
+phases:
+  - {name: train, controller: pd+ff, learning: true, trials: 2}
+  - {name: pd_b, controller: pd, trajectory: {frequency_hz: 0.5}}
+  - {name: pdff_b, controller: pd+ff, trials: 2, trajectory: {frequency_hz: 0.5}}
+  - {name: ff_b, controller: ff, trials: 4, trajectory: {frequency_hz: 0.5}}
+"""))
+    m = _phase_metrics({"train": [1, 1], "pd_b": [2.0], "pdff_b": [0.2, 0.6], "ff_b": [1.0, 3.0, 1.0, 3.0]})
+    (b,) = protocol_summary(cfg, m)["references"]
+    assert b["pd_ff_rmse_deg"] == pytest.approx(0.4) and b["ratio_pd_ff_to_pd"] == pytest.approx(0.2)
+    assert b["ff_rmse_deg"] == pytest.approx(2.0) and b["ratio_ff_to_pd"] == pytest.approx(1.0)
+    assert b["trials"] == {"pd": 1, "pd+ff": 2, "ff": 4}
+
+
 # ---------------------------------------------------------------------------- bad input: exit 2, the key
 @pytest.mark.parametrize("phase, key", [
     ("{name: b, controller: pd, trajectory: {frequncy_hz: 0.7}}", "phases.1.trajectory.frequncy_hz"),
