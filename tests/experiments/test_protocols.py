@@ -386,6 +386,23 @@ def test_protocol_configs_use_the_main_jobs_model(path):
         other["feedforward_warmup_ms"], other["name"] = anneal["feedforward_warmup_ms"], anneal["name"]
         assert other == anneal and yaml.safe_load(path.read_text())["name"] == path.stem
         return
+    if path.stem == "generalize_mixed_rich":  # generalize_mixed_warm.yaml with a richer mix, 4,000 GR,
+        # three more held-out references and every test repeated
+        warm = to_plain(load_config(REPO / "configs" / "protocols" / "generalize_mixed_warm.yaml",
+                                    ["cerebellum.sizes.gr=4000"]))  # the scaling rule rescales the rest
+        train, anneal, *tests = other["phases"]
+        assert train["references"][:4] == warm["phases"][0]["references"] and len(train["references"]) == 10
+        assert anneal["references"] == train["references"] and anneal["trials"] == warm["phases"][1]["trials"]
+        trained = {cfg.trajectory_of(ph, i) for ph in cfg.phases[:2] for i in range(len(ph.references))}
+        held_out = [ph for ph in cfg.phases[2:] if cfg.trajectory_of(ph) != cfg.trajectory]
+        assert held_out and not trained & {cfg.trajectory_of(ph) for ph in held_out}
+        assert all(t["trials"] == (1 if t["controller"] == "pd" else 3) for t in tests)
+        warm_tests = {t["name"]: t for t in warm["phases"][2:]}
+        assert all({**t, "trials": 1} == warm_tests[t["name"]] for t in tests if t["name"] in warm_tests)
+        assert len(tests) == len(warm_tests) + 9
+        other["phases"], other["name"] = warm["phases"], warm["name"]
+        assert other == warm and yaml.safe_load(path.read_text())["name"] == path.stem
+        return
     for key in ("dt_ms", "trajectory", "plant", "pd", "teaching", "cerebellum", "adaptive_filter", "ilc", "runtime"):
         assert main[key] == other[key], key
     assert cfg.protocol.kind != "none"
