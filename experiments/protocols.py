@@ -139,8 +139,13 @@ def describe_reference(traj, plant, disturbance=None) -> str:
     return text
 
 
+def _values(metrics: dict, name: str, key: str = "rmse_deg") -> list:
+    """Phase ``name``'s per-trial ``key`` (RMSE by default); empty if the phase did not run."""
+    return metrics["phases"].get(name, {}).get(key, [])
+
+
 def _last(metrics: dict, name: str, key: str = "rmse_deg") -> float | None:
-    values = metrics["phases"].get(name, {}).get(key)
+    values = _values(metrics, name, key)
     return values[-1] if values else None
 
 
@@ -168,8 +173,8 @@ def _world(cfg, phase) -> tuple:
 def _adaptation(cfg, metrics: dict) -> dict:
     proto = cfg.protocol
     phases = {ph.name: ph for ph in cfg.phases}
-    change = metrics["phases"].get(proto.change, {}).get("rmse_deg", [])
-    after = metrics["phases"].get(proto.after, {}).get("rmse_deg", [])
+    change = _values(metrics, proto.change)
+    after = _values(metrics, proto.after)
     pre = _last(metrics, proto.before)
     scratch = _last(metrics, proto.scratch)
     pd_change = _pd_on(cfg, metrics, phases[proto.change])
@@ -184,7 +189,7 @@ def _adaptation(cfg, metrics: dict) -> dict:
         "pd_change_high_band_ratio": pd_change_high / pd_change if (pd_change and pd_change_high is not None) else None,
         "pre_change_rmse_deg": pre,
         "scratch_rmse_deg": scratch,
-        "scratch_trials": len(metrics["phases"].get(proto.scratch, {}).get("rmse_deg", [])),
+        "scratch_trials": len(_values(metrics, proto.scratch)),
         "change_rmse_deg": change,
         "change_ratio_to_pd": ratios,
         "readaptation_trials": _first_at_or_below(change, None if scratch is None else proto.band * scratch),
@@ -195,11 +200,6 @@ def _adaptation(cfg, metrics: dict) -> dict:
         "washout_trials": _first_at_or_below(after, None if pre is None else proto.band * pre),
         "band": proto.band,
     }
-
-
-def _mean(metrics: dict, name: str) -> float | None:
-    values = metrics["phases"].get(name, {}).get("rmse_deg")
-    return sum(values) / len(values) if values else None
 
 
 def _generalize(cfg, metrics: dict) -> dict:
@@ -217,8 +217,9 @@ def _generalize(cfg, metrics: dict) -> dict:
                                       "phases": [], "pd_rmse_deg": None, "pd_ff_rmse_deg": None, "ff_rmse_deg": None})
         row["phases"].append(ph.name)
         key = {"pd": "pd_rmse_deg", "pd+ff": "pd_ff_rmse_deg", "ff": "ff_rmse_deg"}[ph.controller]
-        row[key] = _mean(metrics, ph.name)
-        row.setdefault("trials", {})[ph.controller] = len(metrics["phases"].get(ph.name, {}).get("rmse_deg", []))
+        values = _values(metrics, ph.name)
+        row[key] = sum(values) / len(values) if values else None
+        row.setdefault("trials", {})[ph.controller] = len(values)
     out = []
     for row in rows.values():
         pd = row["pd_rmse_deg"]
@@ -251,7 +252,7 @@ def _alternation(cfg, metrics: dict) -> dict:
     for name in cfg.protocol.blocks:
         ph = phases[name]
         world = _world(cfg, ph)
-        rmse = metrics["phases"].get(name, {}).get("rmse_deg", [])
+        rmse = _values(metrics, name)
         pd = _pd_on(cfg, metrics, ph)
         before = level.get(world)
         rows.append({
