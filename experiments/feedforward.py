@@ -85,6 +85,13 @@ def _build(cfg: Config, load_init: bool):
     return learner
 
 
+def _forwarded(name: str) -> property:
+    """A property that reads and sets ``name`` on the wrapped ``self.learner``."""
+    return property(lambda self: getattr(self.learner, name),
+                    lambda self, value: setattr(self.learner, name, value),
+                    doc=f"The wrapped learner's ``{name}``.")
+
+
 class SampleAndHold:
     """A learner run at a control period of ``ticks`` loop ticks (``feedforward_period_ms``).
 
@@ -109,29 +116,10 @@ class SampleAndHold:
     def __getattr__(self, name):
         return getattr(self.learner, name)
 
-    @property
-    def learning(self) -> bool:
-        return self.learner.learning
-
-    @learning.setter
-    def learning(self, on: bool) -> None:
-        self.learner.learning = on
-
-    @property
-    def learning_rate_scale(self) -> float:
-        return self.learner.learning_rate_scale
-
-    @learning_rate_scale.setter
-    def learning_rate_scale(self, scale: float) -> None:
-        self.learner.learning_rate_scale = scale
-
-    @property
-    def context(self) -> int:
-        return self.learner.context
-
-    @context.setter
-    def context(self, label: int) -> None:
-        self.learner.context = label
+    # the settable members of the interface: a set must reach the learner, not stop on this object
+    learning = _forwarded("learning")
+    learning_rate_scale = _forwarded("learning_rate_scale")
+    context = _forwarded("context")
 
     def reset(self) -> None:
         self.learner.reset()
