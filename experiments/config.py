@@ -24,8 +24,8 @@ from cerebellum_snn.params import CerebellumParams
 from cerebellum_snn.runtime import RuntimeOptions
 from plant import Disturbance, PDParams, PlantParams
 from plant.disturbance import disturbance_problems
-from plant.errors import check_non_negative, check_positive
-from plant.system import tick_problems
+from plant.errors import ParameterError, check_non_negative, check_positive
+from plant.system import holding_pressure_difference_pa, tick_problems
 from plant.trajectory import Trajectory
 
 from .phase import MAX_NAME, Phase, _default_phases, _raise_if, _short
@@ -172,10 +172,18 @@ class Config:
                 p += under("ilc", _ilc.delay_problems(self.ilc, self.dt_ms))
         return p
 
-    def _reference_problems(self, key: str, traj: Trajectory, plant: PlantParams) -> list[tuple[str, str]]:
+    def _reference_problems(self, key: str, traj: Trajectory, plant: PlantParams,
+                            plant_key: str = "plant.") -> list[tuple[str, str]]:
         """The checks of one reference on a plant, its fields under ``key`` (``trajectory.``,
-        ``phases.2.trajectory.``, ``phases.2.references.1.``)."""
+        ``phases.2.trajectory.``, ``phases.2.references.1.``), the plant's under ``plant_key``."""
         p = []
+        if plant.start_pressures == "holding":
+            try:
+                holding_pressure_difference_pa(plant, traj.start_rad)
+            except ParameterError:
+                p.append((f"{plant_key}start_pressures",
+                          f"holding: no pressure difference within the supply holds the arm at rest at the start of "
+                          f"{key.rstrip('.') or 'trajectory'} ({math.degrees(traj.start_rad):.4g} deg)"))
         if not _is_whole(traj.duration_s * 1e3 / self.dt_ms):
             p.append((f"{key}duration_s", f"must be a whole number of dt_ms = {self.dt_ms} ms steps, "
                                           f"got {traj.duration_s} s"))
@@ -208,20 +216,22 @@ class Config:
                 continue
             prefix = f"phases.{i}."
             plant = self.plant_of(ph)
+            plant_key = "plant." if ph.plant is None else f"{prefix}plant."
             if ph.references:  # the trials run these (the phase's trajectory is only what they are written over)
                 first = ph.references[0].duration_s
                 for j, ref in enumerate(ph.references):
-                    found = self._reference_problems(f"{prefix}references.{j}.", ref, plant)
+                    found = self._reference_problems(f"{prefix}references.{j}.", ref, plant, plant_key)
                     if not found and ref.duration_s != first:
                         found.append((f"{prefix}references.{j}.duration_s",
                                       f"every reference of a phase must have the same duration_s: got "
                                       f"{ref.duration_s} s, the first has {first} s"))
                     p += found
             elif ph.trajectory is not None:
-                p += self._reference_problems(f"{prefix}trajectory.", ph.trajectory, plant)
+                p += self._reference_problems(f"{prefix}trajectory.", ph.trajectory, plant, plant_key)
             elif ph.plant is not None:  # the top-level reference, checked there: its reach on this plant
-                p += [(f"{prefix}plant.arm.angle_limit_rad", m)
-                      for k, m in self._reference_problems("", self.trajectory, plant) if k == "amplitude_deg"]
+                p += [(f"{prefix}plant.arm.angle_limit_rad" if k == "amplitude_deg" else k, m)
+                      for k, m in self._reference_problems("", self.trajectory, plant, plant_key)
+                      if k in ("amplitude_deg", f"{plant_key}start_pressures")]
             p += self._disturbance_problems(prefix, ph)
             if ph.plant is not None:
                 p += [(f"{prefix}plant.{k}" if k not in ("dt_s", "dt_ms") else "dt_ms", m)

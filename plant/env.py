@@ -39,7 +39,9 @@ class PamArmEnv(gym.Env):
 
     ## Starting State
     At rest at ``offset + U(-initial_angle_noise_rad, +initial_angle_noise_rad)`` (drawn from
-    the seeded ``np_random``), pressures at the P0 set points; the reference starts at phase 0.
+    the seeded ``np_random``), pressures as the plant's ``start_pressures`` says (by default both
+    at the P0 set points; ``holding``: the set points that hold that angle); the reference starts
+    at phase 0.
 
     ## Episode End
     Never terminates; ``gymnasium.make("PamArm-v0")`` truncates after 10,000 steps (10 s).

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import typing
 
 import numba
 import numpy as np
@@ -31,6 +32,9 @@ from plant.integrator import STABLE_STEP_RATIO, IntegratorParams
 from plant.muscle import MuscleParams, muscle_force, muscle_volume
 from plant.pressure_controller import PressureControllerParams, bang_bang_command, pwm_pulse_substeps
 from plant.valve import ValveParams, mass_flow
+
+#: the values of :attr:`PlantParams.start_pressures`
+START_PRESSURES = ("mean", "holding")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -49,9 +53,19 @@ class PlantParams:
         default_factory=PressureControllerParams)
     arm: ArmParams = dataclasses.field(default_factory=ArmParams)
     integrator: IntegratorParams = dataclasses.field(default_factory=IntegratorParams)
+    #: the chamber pressures (and set points) a trial starts with, the arm at rest at its start
+    #: angle: ``"mean"``, both at P0, which holds the arm only where the muscles' and gravity's
+    #: torques balance at equal pressures (0 on the default arm), so a start elsewhere begins
+    #: with the arm released; ``"holding"``, ``P0 +- u_hold`` with ``u_hold`` the pressure
+    #: difference that holds the start angle at rest (:func:`holding_pressure_difference_pa`), as
+    #: an arm held by its controller before the movement
+    start_pressures: typing.Literal["mean", "holding"] = "mean"
 
     def __post_init__(self):
         problems: list[tuple[str, str]] = []
+        if self.start_pressures not in START_PRESSURES:
+            problems.append(("start_pressures", f"must be one of {', '.join(START_PRESSURES)}, "
+                                                f"got {self.start_pressures!r}"))
         supply = self.valve.supply_pressure_gauge_pa
         p0 = self.pressure_controller.mean_pressure_gauge_pa
         if p0 > supply:
@@ -117,14 +131,59 @@ def pack_params(params: PlantParams) -> np.ndarray:
     return np.array(values, dtype=np.float64)
 
 
+def static_torque_n_m(params: PlantParams, angle_rad: float, pressure_difference_pa: float) -> float:
+    """Net joint torque [N m] at rest at ``angle_rad`` with the chambers at the set points of
+    ``u = pressure_difference_pa`` (``P0 +- u``, clipped to [0, supply] gauge): the static
+    Tondu-Lopez forces on the pulley minus gravity (friction and damping vanish at rest)."""
+    m, a = params.muscle, params.arm
+    p0 = params.pressure_controller.mean_pressure_gauge_pa
+    supply = params.valve.supply_pressure_gauge_pa
+    shift = a.pulley_radius_m * angle_rad / m.nominal_length_m
+    forces = [muscle_force(min(max(p0 + sign * pressure_difference_pa, 0.0), supply), a.pre_contraction + sign * shift,
+                           0.0, m.radius_m, m.braid_angle_rad, m.end_cap_k, m.nominal_length_m,
+                           m.damping_contraction_n_s_m, m.damping_relaxation_n_s_m) for sign in (1.0, -1.0)]
+    return a.pulley_radius_m * (forces[0] - forces[1]) - a.gravity_torque_amplitude_n_m * math.sin(angle_rad)
+
+
+def holding_pressure_difference_pa(params: PlantParams, angle_rad: float) -> float:
+    """The pressure difference ``u`` [Pa] whose set points ``P0 +- u`` hold the arm at rest at
+    ``angle_rad``: the root of :func:`static_torque_n_m` in ``u`` (which only grows with ``u``),
+    by bisection to 1e-6 Pa. Exactly 0 where equal pressures hold the arm (``angle_rad = 0`` on
+    a symmetric arm).
+
+    Raises
+    ------
+    ParameterError
+        (``start_pressures``) if no pressure difference within the supply holds the angle.
+    """
+    if static_torque_n_m(params, angle_rad, 0.0) == 0.0:
+        return 0.0
+    p0 = params.pressure_controller.mean_pressure_gauge_pa
+    high = max(p0, params.valve.supply_pressure_gauge_pa - p0)  # beyond it both set points are clipped
+    low = -high
+    if static_torque_n_m(params, angle_rad, low) > 0.0 or static_torque_n_m(params, angle_rad, high) < 0.0:
+        raise ParameterError([("start_pressures", f"no pressure difference within the supply holds the arm at rest "
+                                                  f"at {math.degrees(angle_rad):.4g} deg (start_pressures: holding)")])
+    while high - low > 1e-6:
+        mid = 0.5 * (low + high)
+        if static_torque_n_m(params, angle_rad, mid) < 0.0:
+            low = mid
+        else:
+            high = mid
+    return 0.5 * (low + high)
+
+
 def initial_state(params: PlantParams, angle_rad: float = 0.0) -> np.ndarray:
-    """State at rest at ``angle_rad``, both pressures at P0, valves closed."""
+    """State at rest at ``angle_rad``, valves closed, the chambers at the set points of
+    ``params.start_pressures``: both at P0 (``"mean"``) or at ``P0 +- u_hold`` (``"holding"``,
+    :func:`holding_pressure_difference_pa`)."""
     state = np.zeros(len(STATE_NAMES))
     p0 = params.pressure_controller.mean_pressure_gauge_pa
     atm = params.chamber.atmospheric_pressure_pa
+    u = holding_pressure_difference_pa(params, angle_rad) if params.start_pressures == "holding" else 0.0
     state[S_ANGLE] = angle_rad
-    state[S_P1] = state[S_P2] = p0 + atm
-    state[S_SP1] = state[S_SP2] = p0
+    state[S_SP1], state[S_SP2] = p0 + u, p0 - u
+    state[S_P1], state[S_P2] = p0 + u + atm, p0 - u + atm
     return state
 
 
@@ -363,7 +422,8 @@ class PamArm:
         self._state = initial_state(self.params, 0.0)
 
     def reset(self, angle_rad: float = 0.0) -> None:
-        """Start at rest at ``angle_rad``, pressures at the P0 set points, time zero."""
+        """Start at rest at ``angle_rad``, time zero, the pressures those of
+        ``params.start_pressures`` (:func:`initial_state`)."""
         self._state = initial_state(self.params, float(angle_rad))
 
     def tick(self, pressure_difference_pa: float, torque_n_m: float = 0.0) -> None:

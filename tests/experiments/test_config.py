@@ -210,6 +210,10 @@ def test_set_reaches_a_phase_block(tmp_path):
     ("{name: x, controller: pd+ff, feedforward: ilc}", "phases.1.feedforward"),
     ("{name: x, controller: pd, trajectory: {duration_s: 0.0005}}", "phases.1.trajectory.duration_s"),
     ("{name: x, controller: pd, trajectory: {amplitude_deg: 80.0}}", "phases.1.trajectory.amplitude_deg"),
+    # a start angle (30 deg) the supply cannot hold at rest on a 10 kg payload
+    ("{name: x, controller: pd, trajectory: {offset_deg: 30.0, amplitude_deg: 5.0}, "
+     "plant: {start_pressures: holding, arm: {payload_mass_kg: 10.0}}}", "phases.1.plant.start_pressures"),
+    ("{name: x, controller: pd, plant: {start_pressures: held}}", "phases.1.plant.start_pressures"),
 ])
 def test_a_bad_phase_block_names_the_dotted_key(tmp_path, phase, key):
     with pytest.raises(ConfigError) as err:
