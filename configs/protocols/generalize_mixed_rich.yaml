@@ -10,9 +10,13 @@
 #   three and three more) and the 1.5x sine. PD + learner and learner alone run 3 trials each,
 #   learning off, and the summary takes their mean: one 4 s trial's noise moves the SNN alone's
 #   ratio by up to 0.4 for the same weights.
+# - The start: every trial starts from the pressures that hold the arm at rest at the reference's
+#   first angle (plant.start_pressures: holding), not both at P0, which hold it only at 0 deg:
+#   ten of the seventeen references here start elsewhere (-5 to 13 deg), and the released
+#   arm's transient was taught to every learner and carried by every test.
 # The rest is generalize_mixed_warm.yaml: 100 ms preview, 500 ms warm-up, the trained-span clip,
 # 60 mixed trials then 20 at a quarter of the rates.
-# docs/protocols.md, "A richer mix, a larger granule layer, repeated tests";
+# docs/protocols.md, "A richer mix, a larger granule layer, repeated tests" and "The arm held at its start";
 # configs/sweeps/protocol_generalize_mixed_rich.yaml runs every learner on seeds 0-4.
 name: generalize_mixed_rich
 seed: 0
@@ -21,6 +25,7 @@ feedforward_clip: trained
 feedforward_preview_ms: 100.0
 feedforward_warmup_ms: 500.0
 trajectory: {kind: sine, amplitude_deg: 20.0, frequency_hz: 0.5, offset_deg: 0.0, duration_s: 4.0}
+plant: {start_pressures: holding}
 pd: {kp: 2.5e+6, kd: 2.0e+4}
 teaching: {signal: pd_output, pd_output_scale_pa: 1.0e+4}
 cerebellum:

@@ -387,9 +387,10 @@ def test_protocol_configs_use_the_main_jobs_model(path):
         assert other == anneal and yaml.safe_load(path.read_text())["name"] == path.stem
         return
     if path.stem == "generalize_mixed_rich":  # generalize_mixed_warm.yaml with a richer mix, 4,000 GR,
-        # three more held-out references and every test repeated
+        # three more held-out references, every test repeated and the arm held at its start
         warm = to_plain(load_config(REPO / "configs" / "protocols" / "generalize_mixed_warm.yaml",
-                                    ["cerebellum.sizes.gr=4000"]))  # the scaling rule rescales the rest
+                                    ["cerebellum.sizes.gr=4000",  # the scaling rule rescales the rest
+                                     "plant.start_pressures=holding"]))
         train, anneal, *tests = other["phases"]
         assert train["references"][:4] == warm["phases"][0]["references"] and len(train["references"]) == 10
         assert anneal["references"] == train["references"] and anneal["trials"] == warm["phases"][1]["trials"]
