@@ -29,7 +29,7 @@ from typing import Literal
 import numpy as np
 
 from plant.errors import ParameterError, check_non_negative
-from plant.muscle import muscle_force
+from plant.system import static_torque_n_m
 
 __all__ = ["Disturbance", "disturbance_problems", "holding_torque_n_m"]
 
@@ -94,17 +94,12 @@ def holding_torque_n_m(plant, reach_rad: float, samples: int = 201) -> float:
     the supply pressure for the resisting muscle and zero for the other, minus the gravity torque
     the resisting muscle must also carry; the minimum over the angles and both directions.
     """
-    m, a = plant.muscle, plant.arm
     ps = plant.valve.supply_pressure_gauge_pa
-    ratio = a.pulley_radius_m / m.nominal_length_m
-    gravity = a.gravity_torque_amplitude_n_m
     best = math.inf
     for theta in np.linspace(-reach_rad, reach_rad, samples):
-        for sign in (1.0, -1.0):  # +1: muscle 2 resists a push towards +theta; -1: muscle 1
-            eps = a.pre_contraction - sign * ratio * theta
-            force = muscle_force(ps, eps, 0.0, m.radius_m, m.braid_angle_rad, m.end_cap_k, m.nominal_length_m,
-                                 m.damping_contraction_n_s_m, m.damping_relaxation_n_s_m)
-            best = min(best, a.pulley_radius_m * force + sign * gravity * math.sin(theta))
+        # u = +Ps: muscle 1 at the supply, muscle 2 empty, resisting a push towards -theta; u = -Ps:
+        # muscle 2 resisting a push towards +theta (the set points P0 +- u clipped to [0, Ps])
+        best = min(best, static_torque_n_m(plant, theta, ps), -static_torque_n_m(plant, theta, -ps))
     return max(best, 0.0)
 
 

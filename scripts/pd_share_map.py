@@ -56,7 +56,7 @@ def split(samples: list[tuple[object, np.ndarray, np.ndarray, np.ndarray]], dt_s
     the number of bins (``bins``). With few references in a bin their mean carries their spread
     (its square by ``s^2 / n``), so both are the unbiased estimates for references drawn at
     random: the SD with ``n - 1``, the mean's square less ``s^2 / n``."""
-    sums: dict[tuple[int, int], dict[object, list[float]]] = {}
+    sums: dict[int, dict[object, list[float]]] = {}  # bin -> reference -> [sum, count]
     for label, q, v, u in samples:
         cells = np.digitize(q, ANGLE_EDGES_DEG) * 100 + np.digitize(v, VELOCITY_EDGES_DEG_S)
         for cell in np.unique(cells):
@@ -80,7 +80,7 @@ def split(samples: list[tuple[object, np.ndarray, np.ndarray, np.ndarray]], dt_s
             "between_kpa": float(np.sqrt(np.mean(variances))), "bins": len(squares)}
 
 
-def _samples(cfg, traces, phases) -> tuple[list, float]:
+def _samples(cfg, traces, phases) -> list:
     out = []
     dt_s = cfg.dt_s
     skip = round(SKIP_S / dt_s)
@@ -93,7 +93,7 @@ def _samples(cfg, traces, phases) -> tuple[list, float]:
             q = s["desired_deg"]
             v = np.gradient(q, dt_s)
             out.append((label, q[skip:], v[skip:], low_pass(s["u_fb_kpa"], dt_s)[skip:]))
-    return out, dt_s
+    return out
 
 
 def main(run_dir: str, names: list[str]) -> None:
@@ -107,10 +107,10 @@ def main(run_dir: str, names: list[str]) -> None:
         phases = [ph for ph in cfg.phases if ph.name in names]
     else:
         phases = [ph for ph in cfg.phases if ph.controller == "pd+ff" and not ph.learning]
-    samples, dt_s = _samples(cfg, traces, phases)
+    samples = _samples(cfg, traces, phases)
     if not samples:
         raise SystemExit(f"error: no recorded trial of {', '.join(ph.name for ph in phases) or 'any phase'}")
-    result = split(samples, dt_s)
+    result = split(samples, cfg.dt_s)
     share = np.concatenate([u for *_, u in samples])
     print(f"phases: {', '.join(ph.name for ph in phases)} ({len(samples)} trials, "
           f"{len({label for label, *_ in samples})} references)")
