@@ -109,6 +109,13 @@ class Config:
     #: t + this (a feed-forward controller knows the reference ahead; past the trial's end the
     #: reference's formula runs on). The PD, the teaching signal and the errors stay at t. 0: none
     feedforward_preview_ms: float = 0.0
+    #: how the preview P is formed. ``shift``: the reference at t + P, ``(q_d(t + P), qdot_d(t +
+    #: P))``. ``lead``: the first-order lead ``(q_d + P qdot_d, qdot_d + P qddot_d)`` at t, which a
+    #: first-order low-pass of time constant P (the SNN's decoder, ``cerebellum.decoding``) undoes
+    #: exactly for a map linear in the desired state; the shift undoes it only to first order in
+    #: P times the frequency, and the rest depends on the reference's frequencies
+    #: (docs/protocols.md, "A lead instead of a shift")
+    feedforward_preview_kind: Literal["shift", "lead"] = "shift"
     #: [ms] before every trial the learner runs this long on the trial's first desired state
     #: (with the preview, as the loop hands it) and the arm held at rest at its start angle,
     #: learning off and its command not applied: it starts the trial at that state's operating

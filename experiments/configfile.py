@@ -291,9 +291,8 @@ def config_from_dict(data: dict, src: str, overrides: list[str] | tuple[str, ...
 #: what a phase may change for itself: partial blocks merged over the top-level ones
 PHASE_WORLD_BLOCKS = ("trajectory", "plant", "disturbance")
 #: what is the same in every phase: the learner's structure and how it runs
-PHASE_FIXED_KEYS = ("feedforward", "feedforward_period_ms", "feedforward_preview_ms", "feedforward_warmup_ms",
-                    "feedforward_clip", "cerebellum",
-                    "adaptive_filter", "ilc", "runtime")
+PHASE_FIXED_KEYS = ("feedforward", "feedforward_period_ms", "feedforward_preview_ms", "feedforward_preview_kind",
+                    "feedforward_warmup_ms", "feedforward_clip", "cerebellum", "adaptive_filter", "ilc", "runtime")
 
 
 def _merged(base: Any, over: dict) -> dict:

@@ -3,7 +3,8 @@
 At tick k (time t = k * dt into the trial)::
 
     q_d, qdot_d = trajectory.desired(t)               desired state
-    q_p, qdot_p = trajectory.desired(t + P)           the learner's desired state (preview)
+    q_p, qdot_p = trajectory.desired(t + P)           the learner's desired state (preview; or the
+                                                      lead q_d + P qdot_d, qdot_d + P qddot_d)
     q, qdot     = arm state at the start of the tick  measured state
     u_pd        = PD(q_d, q)                          (computed every tick; applied in pd, pd+ff)
     e_teach     = teaching signal (dimensionless)     (when the learner runs)
@@ -13,7 +14,9 @@ At tick k (time t = k * dt into the trial)::
 with u_fb = u_pd in modes pd and pd+ff and 0 in ff, tau_ext the phase's disturbance
 (:class:`plant.Disturbance`, an external joint torque; 0 for none) and P the preview
 ``feedforward_preview_ms`` (0 by default: q_p = q_d): a feed-forward controller may know the
-reference ahead; near a trial's end it sees the reference's formula run on past it. The
+reference ahead; near a trial's end it sees the reference's formula run on past it. With
+``feedforward_preview_kind: lead`` the learner is given the first-order lead of the desired state
+at t instead of the state at t + P. The
 tracking error of tick k is q_d(t) - q(t), and so are the PD's and the teaching signal's errors.
 With ``feedforward_warmup_ms: W`` the learner is first stepped W/dt times on the first tick's
 desired state (q_p(0), qdot_p(0)) with the arm held at rest at its start angle, learning off and
@@ -122,12 +125,25 @@ class TrialTrace:
 
 
 @functools.lru_cache(maxsize=16)
-def reference(traj: Trajectory, steps: int, dt_s: float, lead_s: float = 0.0) -> tuple[list, list]:
-    """``traj.desired(k * dt_s + lead_s)`` for every tick ``k`` of a trial, as two lists (angle
-    [rad], velocity [rad/s]): the same calls the loop made per tick, made once per trajectory.
-    ``lead_s`` [s]: the learner's preview (0: the reference at the tick's own time)."""
+def reference(traj: Trajectory, steps: int, dt_s: float, lead_s: float = 0.0,
+              kind: str = "shift") -> tuple[list, list]:
+    """The desired state of every tick ``k`` of a trial, as two lists (angle [rad], velocity
+    [rad/s]), computed once per trajectory. ``lead_s`` [s]: the learner's preview (0: the
+    reference at the tick's own time, ``traj.desired(k * dt_s)``), formed as ``kind`` says
+    (``feedforward_preview_kind``): ``shift``, ``traj.desired(k * dt_s + lead_s)``; ``lead``,
+    ``(q + lead_s qdot, qdot + lead_s qddot)`` at ``k * dt_s``."""
+    if kind == "lead" and lead_s:
+        values = [traj.desired(k * dt_s) for k in range(steps)]
+        return ([q + lead_s * v for q, v in values],
+                [v + lead_s * traj.acceleration(k * dt_s) for k, (_, v) in enumerate(values)])
     values = [traj.desired(k * dt_s + lead_s) for k in range(steps)]  # (+ 0.0 leaves k dt_s as it is)
     return [v[0] for v in values], [v[1] for v in values]
+
+
+def learner_reference(cfg: Config, traj: Trajectory, steps: int) -> tuple[list, list]:
+    """What the loop tells the feed-forward learner of ``traj`` on each of ``steps`` ticks: the
+    desired state with the config's preview (``feedforward_preview_ms`` and ``_kind``)."""
+    return reference(traj, steps, cfg.dt_s, cfg.feedforward_preview_ms * 1e-3, cfg.feedforward_preview_kind)
 
 
 _DEG = 180.0 / math.pi
@@ -181,8 +197,7 @@ def run_trial(cfg: Config, phase: Phase, arm, pd, learner, trial: int = 0, *,
         learner.context = cfg.context_of(phase)
 
     ref_q, ref_v = ref = reference(traj, steps, dt_s)
-    lead_s = cfg.feedforward_preview_ms * 1e-3
-    ff_q, ff_v = reference(traj, steps, dt_s, lead_s) if lead_s else ref  # what the learner is told
+    ff_q, ff_v = learner_reference(cfg, traj, steps)  # what the learner is told
     if use_ff:
         warm_steps = round(cfg.feedforward_warmup_ms / cfg.dt_ms)
         if warm_steps:  # the first tick's desired state, the arm held at rest where it starts

@@ -8,11 +8,12 @@ to the trained span makes a state beyond it drive the cells trained at the span'
 so the map saturates at the edge's value rather than falling to nothing.
 
 The span is that of every phase with ``learning: true``: the desired angle and velocity its
-references give the learner (at ``t + feedforward_preview_ms``, as :mod:`experiments.loop` hands
-them over) on every tick of a trial, minimum to maximum. :func:`with_trained_clip` writes it into
-``cerebellum.encoding`` and ``adaptive_filter`` (``angle_clip_rad``, ``velocity_clip_rad_s``) of
-the loaded config, so the resolved config and ``config.yaml`` carry the numbers. A clip set in the
-file must then be the same (a resolved config loads again unchanged) or it is refused.
+references give the learner (with the preview, ``feedforward_preview_ms`` and ``_kind``, as
+:mod:`experiments.loop` hands them over) on every tick of a trial, minimum to maximum.
+:func:`with_trained_clip` writes it into ``cerebellum.encoding`` and ``adaptive_filter``
+(``angle_clip_rad``, ``velocity_clip_rad_s``) of the loaded config, so the resolved config and
+``config.yaml`` carry the numbers. A clip set in the file must then be the same (a resolved
+config loads again unchanged) or it is refused.
 """
 
 from __future__ import annotations
@@ -20,6 +21,7 @@ from __future__ import annotations
 import dataclasses
 
 from .config import Config
+from .loop import learner_reference
 
 __all__ = ["trained_span", "with_trained_clip"]
 
@@ -30,16 +32,14 @@ _DIGITS = 6  #: the span is rounded to this many decimals [rad, rad/s], so a dum
 def trained_span(cfg: Config) -> tuple[tuple[float, float], tuple[float, float]] | None:
     """``((lowest, highest) desired angle [rad], (lowest, highest) desired velocity [rad/s])`` over
     every tick of every learning phase's references, or None if no phase learns."""
-    lead_s = cfg.feedforward_preview_ms * 1e-3
     refs = {ref for ph in cfg.phases if ph.learning for ref in cfg.references_of(ph)}
     if not refs:
         return None
     q_lo = v_lo = float("inf")
     q_hi = v_hi = float("-inf")
     for ref in refs:
-        for k in range(round(ref.duration_s / cfg.dt_s)):
-            q, v = ref.desired(k * cfg.dt_s + lead_s)
-            q_lo, q_hi, v_lo, v_hi = min(q_lo, q), max(q_hi, q), min(v_lo, v), max(v_hi, v)
+        qs, vs = learner_reference(cfg, ref, round(ref.duration_s / cfg.dt_s))
+        q_lo, q_hi, v_lo, v_hi = min(q_lo, *qs), max(q_hi, *qs), min(v_lo, *vs), max(v_hi, *vs)
     return ((round(q_lo, _DIGITS), round(q_hi, _DIGITS)), (round(v_lo, _DIGITS), round(v_hi, _DIGITS)))
 
 

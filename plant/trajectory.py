@@ -10,7 +10,7 @@ Kinds::
     sum_of_sines:  q_d(t) = offset + sum_i A_i sin(2 pi f_i t + phi_i)
     smooth_random: q_d(t) = offset + s sum_k sin(2 pi k t / T + phi_k),  k = 1 .. floor(f_c T)
 
-each with its exact velocity (the derivative, term by term; 0 for a step). ``smooth_random`` is
+each with its exact velocity and acceleration (the derivatives, term by term; 0 for a step). ``smooth_random`` is
 band-limited noise, seeded and bounded: the harmonics of the trial length ``T = duration_s`` up
 to the cutoff ``f_c = frequency_hz``, phases drawn uniform from ``random_seed``, and the scale
 ``s`` chosen so that the largest |q_d - offset| over the trial's millisecond grid is exactly
@@ -148,3 +148,13 @@ class Trajectory:
         if self.phase_deg:  # (phase 0: the exact expression the package always had)
             x += math.radians(self.phase_deg)
         return math.radians(self.offset_deg) + a * math.sin(x), a * w * math.cos(x)
+
+    def acceleration(self, t_s: float) -> float:
+        """Desired angular acceleration [rad/s^2] at time ``t_s`` [s] into the trial: the exact
+        derivative of :meth:`desired`'s velocity, term by term (0 for a step)."""
+        if self.kind == "step":
+            return 0.0
+        if self.kind != "sine":
+            return -sum(a * w * w * math.sin(w * t_s + p) for a, w, p in self._terms)
+        w = 2.0 * math.pi * self.frequency_hz
+        return -math.radians(self.amplitude_deg) * w * w * math.sin(w * t_s + math.radians(self.phase_deg))

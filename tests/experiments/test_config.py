@@ -235,6 +235,15 @@ def test_feedforward_preview_is_the_same_in_every_phase(tmp_path):
     assert any(k == "phases.1.feedforward_preview_ms" for _, k, _ in err.value.problems), err.value.problems
 
 
+def test_feedforward_preview_kind_is_validated_and_the_same_in_every_phase(tmp_path):
+    lines = _problems(tmp_path, "name: x\n", ["feedforward_preview_kind=ahead"])
+    assert any("feedforward_preview_kind" in line for line in lines), lines
+    assert Config().feedforward_preview_kind == "shift"
+    with pytest.raises(ConfigError) as err:
+        load_config(_phased(tmp_path, "{name: x, controller: pd+ff, feedforward_preview_kind: lead}"))
+    assert any(k == "phases.1.feedforward_preview_kind" for _, k, _ in err.value.problems), err.value.problems
+
+
 def test_ilc_refuses_phases_of_different_lengths(tmp_path):
     path = _phased(tmp_path, "{name: x, controller: pd+ff, learning: true, trajectory: {duration_s: 3.0}}",
                    top="feedforward: ilc\n")

@@ -202,6 +202,69 @@ def test_the_learner_sees_the_reference_preview_ms_ahead_and_nothing_else_moves(
     np.testing.assert_allclose(series1["desired_deg"], expected_deg.astype(np.float32), rtol=0, atol=0)
 
 
+@pytest.mark.parametrize("trajectory", [
+    ["trajectory.phase_deg=-90", "trajectory.offset_deg=5"],
+    ["trajectory.kind=sum_of_sines", "trajectory.amplitudes_deg=[12,6]", "trajectory.frequencies_hz=[0.25,0.75]",
+     "trajectory.phases_deg=[0,90]"],
+    ["trajectory.kind=step"],
+])
+def test_a_lead_preview_tells_the_learner_the_first_order_lead_and_nothing_else_moves(trajectory):
+    base = ["trajectory.duration_s=0.5", "feedforward_preview_ms=137"] + trajectory
+    runs = {}
+    for kind in ("shift", "lead"):
+        cfg = load_config(REPO / "configs" / "ff_pd.yaml", base + [f"feedforward_preview_kind={kind}"])
+        arm = RecordingArm(PamArm(cfg.plant, dt_s=cfg.dt_s))
+        pd = RecordingPD(PDController(cfg.pd, dt_s=cfg.dt_s))
+        learner = StubLearner()
+        series = run_trial(cfg, Phase("p", "pd+ff", False, 1), arm, pd, learner).series
+        runs[kind] = ([c[0] for c in learner.calls], series, pd.commands)
+    traj, steps, dt = cfg.trajectory, cfg.steps_per_trial, cfg.dt_s
+    told = runs["lead"][0]
+    h = 1e-6  # the acceleration by a central difference of the velocity: not the code's formula
+    for k in (0, 1, 211, steps - 1):
+        q, v = traj.desired(k * dt)
+        a = (traj.desired(k * dt + h)[1] - traj.desired(k * dt - h)[1]) / (2 * h)
+        assert told[k] == (pytest.approx(q + 0.137 * v, abs=1e-12), pytest.approx(v + 0.137 * a, rel=1e-6, abs=1e-9))
+    if "trajectory.kind=step" in trajectory:
+        assert told == runs["shift"][0]  # a held angle: the lead and the shift are the angle itself
+    else:
+        assert told != runs["shift"][0]
+    assert runs["lead"][2] == runs["shift"][2]  # the PD and the plant see the reference at t
+    assert all(np.array_equal(runs["lead"][1][n], runs["shift"][1][n]) for n in runs["lead"][1])
+
+
+@pytest.mark.parametrize("f_hz", [0.25, 0.75, 1.0])
+def test_a_low_pass_of_time_constant_p_undoes_the_lead_exactly_and_the_shift_not(f_hz):
+    """A map linear in the desired state, ``m = k q + b qdot``, told the lead and passed through
+    the decoder's first-order low-pass of time constant P, comes out as ``m`` of the state at t
+    (the lead's transfer function is 1 + i w P, the filter's its inverse). Told the shift, it comes
+    out with the gain ``|e^{i w P} / (1 + i w P)|``, below 1 by (w P)^2 / 2 to leading order."""
+    from experiments.loop import reference
+    from plant.trajectory import Trajectory
+
+    p_s, dt, steps = 0.1, 1e-3, 12_000
+    traj = Trajectory(amplitude_deg=15.0, frequency_hz=f_hz, duration_s=12.0)
+    k_gain, b_gain = 4.6, 0.47  # any linear map [kPa/rad, kPa s/rad]
+    alpha = 1.0 - math.exp(-dt / p_s)
+    target = np.array([k_gain * q + b_gain * v for q, v in (traj.desired(i * dt) for i in range(steps))])
+    out = {}
+    for kind in ("lead", "shift"):
+        qs, vs = reference(traj, steps, dt, p_s, kind)
+        y, ys = 0.0, np.empty(steps)
+        for i, (q, v) in enumerate(zip(qs, vs)):
+            y += alpha * (k_gain * q + b_gain * v - y)
+            ys[i] = y
+        out[kind] = ys[steps // 2:]  # six time constants and more: the start has died out
+    tail = target[steps // 2:]
+    amp = np.sqrt(2) * tail.std()
+    # the lead: back to the map at t, up to the filter's discretisation (O(dt / P))
+    assert np.abs(out["lead"] - tail).max() < 0.01 * amp
+    wp = 2 * math.pi * f_hz * p_s
+    gain = abs(np.exp(1j * wp) / (1 + 1j * wp))
+    assert np.sqrt(2) * out["shift"].std() == pytest.approx(gain * amp, rel=2e-3)
+    assert np.abs(out["shift"] - tail).max() > 0.5 * (1 - gain) * amp
+
+
 # ------------------------------------------------------------------------ engines in the closed loop
 
 

@@ -49,6 +49,18 @@ def test_span_is_taken_where_the_preview_puts_the_learner(tmp_path):
     assert ahead == pytest.approx((a * math.sin(math.pi * 0.25), a * math.sin(math.pi * 0.499)), abs=1e-6)
 
 
+def test_span_is_taken_on_the_lead_with_a_lead_preview(tmp_path):
+    """A 0.5 Hz sine of 10 deg from phase 0 over a whole period, told the lead with P = 0.2 s:
+    ``q + P qdot`` is a sine of amplitude A sqrt(1 + (w P)^2), ``qdot + P qddot`` one of
+    A w sqrt(1 + (w P)^2); the 1 ms grid of 2 s reaches both peaks to within 1e-5."""
+    text = "phases:\n  - {name: train, controller: pd+ff, learning: true, trajectory: {duration_s: 2.0}}\n"
+    a, w, p = math.radians(10.0), math.pi, 0.2
+    cfg = _load(tmp_path, text, ["feedforward_preview_ms=200", "feedforward_preview_kind=lead"])
+    g = math.sqrt(1 + (w * p) ** 2)
+    assert cfg.cerebellum.encoding.angle_clip_rad == pytest.approx((-a * g, a * g), abs=1e-5)
+    assert cfg.adaptive_filter.velocity_clip_rad_s == pytest.approx((-a * w * g, a * w * g), abs=1e-5)
+
+
 def test_the_resolved_config_loads_again_unchanged(tmp_path):
     cfg = _load(tmp_path, "phases:\n  - {name: train, controller: pd+ff, learning: true}\n")
     path = tmp_path / "resolved.yaml"

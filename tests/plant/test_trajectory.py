@@ -109,3 +109,24 @@ def test_smooth_random_velocity_is_the_derivative():
 def test_smooth_random_needs_a_cutoff_above_the_trials_first_harmonic():
     with pytest.raises(ParameterError, match="frequency_hz"):
         Trajectory(kind="smooth_random", frequency_hz=0.1, duration_s=4.0)
+
+
+@pytest.mark.parametrize("traj", [
+    Trajectory(amplitude_deg=20.0, frequency_hz=0.7, offset_deg=3.0),
+    Trajectory(amplitude_deg=15.0, frequency_hz=0.4, phase_deg=-90.0),
+    Trajectory(kind="sum_of_sines", amplitudes_deg=(12.0, 6.0), frequencies_hz=(0.25, 0.75), phases_deg=(0.0, 90.0)),
+    Trajectory(kind="smooth_random", amplitude_deg=18.0, frequency_hz=1.0, random_seed=3),
+])
+def test_acceleration_is_the_derivative_of_the_velocity(traj):
+    h = 1e-6
+    for t in (0.1, 0.33, 1.2, 3.7):
+        numeric = (traj.desired(t + h)[1] - traj.desired(t - h)[1]) / (2 * h)
+        assert traj.acceleration(t) == pytest.approx(numeric, rel=1e-5, abs=1e-9)
+
+
+def test_a_sines_acceleration_is_minus_omega_squared_times_its_excursion():
+    tr = Trajectory(amplitude_deg=10.0, frequency_hz=0.5, offset_deg=5.0)
+    w = 2 * math.pi * 0.5
+    assert tr.acceleration(0.5) == pytest.approx(-w * w * math.radians(10.0))  # at the top
+    assert tr.acceleration(0.0) == pytest.approx(0.0, abs=1e-15)
+    assert Trajectory(kind="step").acceleration(1.0) == 0.0
