@@ -14,15 +14,21 @@
 #   first angle (plant.start_pressures: holding), not both at P0, which hold it only at 0 deg:
 #   ten of the seventeen references here start elsewhere (-5 to 13 deg), and the released
 #   arm's transient was taught to every learner and carried by every test.
+# - The preview: the learner is told the first-order lead of the desired state, (q_d + P qdot_d,
+#   qdot_d + P qddot_d) with P the decoder filter's 100 ms, which the filter undoes exactly for a
+#   linear map, instead of the reference P ahead, which undoes it only to first order in P times
+#   the frequency (feedforward_preview_kind: lead).
 # The rest is generalize_mixed_warm.yaml: 100 ms preview, 500 ms warm-up, the trained-span clip,
 # 60 mixed trials then 20 at a quarter of the rates.
-# docs/protocols.md, "A richer mix, a larger granule layer, repeated tests" and "The arm held at its start";
+# docs/protocols.md, "A richer mix, a larger granule layer, repeated tests", "The arm held at its
+# start" and "A lead instead of a shift";
 # configs/sweeps/protocol_generalize_mixed_rich.yaml runs every learner on seeds 0-4.
 name: generalize_mixed_rich
 seed: 0
 dt_ms: 1.0
 feedforward_clip: trained
 feedforward_preview_ms: 100.0
+feedforward_preview_kind: lead
 feedforward_warmup_ms: 500.0
 trajectory: {kind: sine, amplitude_deg: 20.0, frequency_hz: 0.5, offset_deg: 0.0, duration_s: 4.0}
 plant: {start_pressures: holding}

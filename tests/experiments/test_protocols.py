@@ -387,10 +387,12 @@ def test_protocol_configs_use_the_main_jobs_model(path):
         assert other == anneal and yaml.safe_load(path.read_text())["name"] == path.stem
         return
     if path.stem == "generalize_mixed_rich":  # generalize_mixed_warm.yaml with a richer mix, 4,000 GR,
-        # three more held-out references, every test repeated and the arm held at its start
+        # three more held-out references, every test repeated, the arm held at its start and the
+        # preview a lead instead of a shift
         warm = to_plain(load_config(REPO / "configs" / "protocols" / "generalize_mixed_warm.yaml",
                                     ["cerebellum.sizes.gr=4000",  # the scaling rule rescales the rest
-                                     "plant.start_pressures=holding"]))
+                                     "plant.start_pressures=holding", "feedforward_preview_kind=lead"]))
+        assert cfg.feedforward_preview_ms == cfg.cerebellum.decoding.filter_tau_ms  # the lead the filter undoes
         train, anneal, *tests = other["phases"]
         assert train["references"][:4] == warm["phases"][0]["references"] and len(train["references"]) == 10
         assert anneal["references"] == train["references"] and anneal["trials"] == warm["phases"][1]["trials"]
