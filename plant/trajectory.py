@@ -114,6 +114,16 @@ class Trajectory:
             return 1.0 / self.duration_s
         return self.frequency_hz
 
+    @property
+    def lines_hz(self) -> tuple[float, ...]:
+        """The frequency of every sine the reference is made of [Hz], as given (none for a step):
+        a sine's one, a sum's, a smooth random reference's harmonics ``k / duration_s``."""
+        if self.kind == "step":
+            return ()
+        if self.kind == "sine":
+            return (self.frequency_hz,)
+        return tuple(w / (2 * math.pi) for _, w, _ in self._terms)
+
     @functools.cached_property
     def _terms(self) -> tuple[tuple[float, float, float], ...]:
         """(amplitude [rad], angular frequency [rad/s], phase [rad]) of each sine of a sum."""

@@ -130,3 +130,17 @@ def test_a_sines_acceleration_is_minus_omega_squared_times_its_excursion():
     assert tr.acceleration(0.5) == pytest.approx(-w * w * math.radians(10.0))  # at the top
     assert tr.acceleration(0.0) == pytest.approx(0.0, abs=1e-15)
     assert Trajectory(kind="step").acceleration(1.0) == 0.0
+
+
+def test_lines_hz_are_where_the_references_spectrum_is():
+    # the FFT of one trial (4 s: a bin every 0.25 Hz) is non-zero at the lines and nowhere else
+    t = np.arange(4000) * 1e-3
+    for traj in (Trajectory(kind="smooth_random", amplitude_deg=15.0, frequency_hz=1.2, random_seed=4),
+                 Trajectory(kind="sum_of_sines", amplitudes_deg=[6.0, 4.0], frequencies_hz=[0.25, 1.0]),
+                 Trajectory(frequency_hz=0.75)):
+        q = np.array([traj.desired(x)[0] for x in t])
+        amp = np.abs(np.fft.rfft(q - q.mean())) / t.size
+        seen = np.fft.rfftfreq(t.size, 1e-3)[amp > 1e-3 * amp.max()]
+        assert np.allclose(sorted(traj.lines_hz), seen)
+    assert Trajectory(kind="smooth_random", frequency_hz=1.2).lines_hz == pytest.approx((0.25, 0.5, 0.75, 1.0))
+    assert Trajectory(kind="step").lines_hz == ()
