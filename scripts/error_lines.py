@@ -18,6 +18,11 @@ least squares on ``c + sum_i a_i sin(w_i t) + b_i cos(w_i t)`` over those lines.
 - per line (references of at most :data:`MAX_LINES_SHOWN` lines): the measured angle's amplitude
   over the desired one's, its lag [ms] (> 0: the arm is late; wrapped to half a period) and the
   error's amplitude there [deg].
+
+With two or more recorded trials of one reference in a phase, a row ``mean`` splits the trials'
+mean angle the same way: a part that varies from trial to trial (the learner's noise) falls by
+``1/sqrt(n)`` in it, a part that repeats (a map's error, the path) does not. With ``n`` trials,
+``repeat^2 = (n mean^2 - single^2) / (n - 1)`` for the mean ``single^2`` over the trials.
 """
 
 from __future__ import annotations
@@ -93,18 +98,28 @@ def main(argv: list[str] | None = None) -> int:
     print(f"{'phase':16s} {'trial':>5s} {'rmse':>6s} {'at lines':>8s} {'off lines':>9s} {'>3 Hz':>6s}  "
           "per line: Hz ratio lag[ms] error[deg]")
     shown = 0
+
+    def show(name: str, label: str, s: dict, lines_hz) -> None:
+        out = split_at_lines(s["time_s"][skip:], s["desired_deg"][skip:], s["measured_deg"][skip:], lines_hz)
+        per_line = "" if len(lines_hz) > MAX_LINES_SHOWN else "  " + " | ".join(
+            f"{hz:g} {ratio:.3f} {lag:+.0f} {err:.3f}" for hz, ratio, lag, err in out["lines"])
+        print(f"{name:16s} {label:>5s} {out['rmse']:6.3f} {out['at_lines']:8.3f} {out['off_lines']:9.3f} "
+              f"{out['off_lines_high']:6.3f}{per_line}")
+
     for ph in phases:
+        same = []  # the phase's recorded trials of its first trial's reference
         for trial in range(ph.trials):
             s = RunDir.trial_series(traces, ph.name, trial)
-            lines_hz = cfg.trajectory_of(ph, trial).lines_hz
-            if s is None or not lines_hz:
+            traj = cfg.trajectory_of(ph, trial)
+            if s is None or not traj.lines_hz:
                 continue
-            out = split_at_lines(s["time_s"][skip:], s["desired_deg"][skip:], s["measured_deg"][skip:], lines_hz)
-            per_line = "" if len(lines_hz) > MAX_LINES_SHOWN else "  " + " | ".join(
-                f"{hz:g} {ratio:.3f} {lag:+.0f} {err:.3f}" for hz, ratio, lag, err in out["lines"])
-            print(f"{ph.name:16s} {trial:5d} {out['rmse']:6.3f} {out['at_lines']:8.3f} {out['off_lines']:9.3f} "
-                  f"{out['off_lines_high']:6.3f}{per_line}")
+            show(ph.name, str(trial), s, traj.lines_hz)
             shown += 1
+            if not same or traj == same[0][0]:
+                same.append((traj, s))
+        if len(same) > 1:
+            mean = dict(same[0][1], measured_deg=np.mean([s["measured_deg"] for _, s in same], axis=0))
+            show(ph.name, "mean", mean, same[0][0].lines_hz)
     if not shown:
         print(f"error: no recorded trial of a periodic reference in {args.run_dir}", file=sys.stderr)
         return 2

@@ -60,3 +60,35 @@ def test_a_slow_drift_off_the_lines_is_off_lines_but_not_above_3_hz():
     out = error_lines.split_at_lines(T, _sum(), _sum() + drift, LINES)
     assert out["off_lines"] == pytest.approx(0.4 / np.sqrt(2), rel=5e-2)
     assert out["off_lines_high"] < 0.05 * out["off_lines"]
+
+
+PD_ONLY = """\
+name: lines
+seed: 0
+dt_ms: 1.0
+trajectory: {kind: sum_of_sines, amplitudes_deg: [10.0, 5.0], frequencies_hz: [0.5, 2.0], duration_s: 2.0}
+pd: {kp: 2.5e+6, kd: 2.0e+4}
+recording: {trace_all_trials: true, raster_window_s: 0}
+phases:
+  - {name: pd_a, controller: pd, trials: 2}
+  - {name: pd_b, controller: pd, trials: 1, trajectory: {kind: step}}
+"""
+
+
+def test_the_script_on_a_run_prints_each_trial_and_the_mean_and_refuses_a_bad_phase(tmp_path, capsys):
+    from experiments import run as run_cli
+
+    cfg = tmp_path / "lines.yaml"
+    cfg.write_text(PD_ONLY)
+    assert run_cli.main([str(cfg), "--out", str(tmp_path / "runs")]) == 0
+    (run_dir,) = (tmp_path / "runs").iterdir()
+    capsys.readouterr()
+    assert error_lines.main([str(run_dir)]) == 0
+    rows = [line.split() for line in capsys.readouterr().out.splitlines()[1:]]
+    # PD alone has no noise: its two trials and their mean are the same; a step has no lines
+    assert [r[:2] for r in rows] == [["pd_a", "0"], ["pd_a", "1"], ["pd_a", "mean"]]
+    assert rows[0][2:] == rows[1][2:] == rows[2][2:]
+    rmse, at, off = map(float, rows[0][2:5])
+    assert rmse ** 2 == pytest.approx(at ** 2 + off ** 2, abs=2e-3)  # printed to 3 digits
+    assert error_lines.main([str(run_dir), "pd_c"]) == 2
+    assert "no phase named pd_c" in capsys.readouterr().err
