@@ -1,6 +1,6 @@
 """The tracking error of each trial split at the reference's own frequencies (issue 13).
 
-    PYTHONPATH=. python scripts/error_lines.py RUN_DIR [PHASE ...] [--skip-s 0.5]
+    PYTHONPATH=. python scripts/error_lines.py RUN_DIR [PHASE ...] [--skip-s 0.5] [--field NAME]
 
 A reference is a sum of sines (``Trajectory.lines_hz``: a sine's one, a sum's, a smooth random
 reference's harmonics). For every recorded trial of the named phases (default: every phase with
@@ -23,6 +23,9 @@ With two or more recorded trials of one reference in a phase, a row ``mean`` spl
 mean angle the same way: a part that varies from trial to trial (the learner's noise) falls by
 ``1/sqrt(n)`` in it, a part that repeats (a map's error, the path) does not. With ``n`` trials,
 ``repeat^2 = (n mean^2 - single^2) / (n - 1)`` for the mean ``single^2`` over the trials.
+
+``--field NAME`` splits a recorded series itself the same way instead of the error (a trace
+field, e.g. ``u_ff_kpa``: how much of the learner's command lies off the reference's lines).
 """
 
 from __future__ import annotations
@@ -33,6 +36,7 @@ from pathlib import Path
 
 import numpy as np
 
+from experiments.loop import TRACE_FIELDS
 from experiments.metrics import HIGH_BAND_HZ
 from experiments.rundir import RunDir
 
@@ -47,22 +51,35 @@ def _basis(t: np.ndarray, lines_hz) -> np.ndarray:
     return np.column_stack(cols)
 
 
-def split_at_lines(time_s: np.ndarray, desired_deg: np.ndarray, measured_deg: np.ndarray,
-                   lines_hz) -> dict:
-    """The error ``desired - measured`` split into its least-squares fit on a constant and the
-    sines of ``lines_hz`` and the rest, with each line's amplitude ratio and lag. Returns
-    ``rmse``, ``at_lines``, ``off_lines``, ``off_lines_high`` [deg] and ``lines``, a list of
-    ``(hz, amplitude_ratio, lag_ms, error_amplitude_deg)``."""
+def split_series(time_s: np.ndarray, x: np.ndarray, lines_hz) -> dict:
+    """``x`` split into its least-squares fit on a constant and the sines of ``lines_hz`` and the
+    rest. Returns ``rms``, ``at_lines``, ``off_lines`` and ``off_lines_high`` (the rest above
+    :data:`HIGH_BAND_HZ`), in ``x``'s unit, ``amplitudes`` (each line's) and ``coefficients``
+    (the fit's: the constant, then ``a_i, b_i`` of ``a sin + b cos`` per line)."""
     t = np.asarray(time_s, dtype=np.float64)
-    d = np.asarray(desired_deg, dtype=np.float64)
-    m = np.asarray(measured_deg, dtype=np.float64)
-    e = d - m
+    x = np.asarray(x, dtype=np.float64)
     basis = _basis(t, lines_hz)
-    cd, cm, ce = (np.linalg.lstsq(basis, y, rcond=None)[0] for y in (d, m, e))
-    fitted = basis @ ce
-    rest = e - fitted
+    c = np.linalg.lstsq(basis, x, rcond=None)[0]
+    fitted = basis @ c
+    rest = x - fitted
     spectrum = np.fft.rfft(rest)
     spectrum[np.fft.rfftfreq(t.size, t[1] - t[0]) <= HIGH_BAND_HZ] = 0.0
+    return {"rms": float(np.sqrt(np.mean(x * x))), "at_lines": float(np.sqrt(np.mean(fitted * fitted))),
+            "off_lines": float(np.sqrt(np.mean(rest * rest))),
+            "off_lines_high": float(np.sqrt(np.mean(np.fft.irfft(spectrum, t.size) ** 2))),
+            "amplitudes": [float(np.hypot(c[1 + 2 * i], c[2 + 2 * i])) for i in range(len(lines_hz))],
+            "coefficients": c}
+
+
+def split_at_lines(time_s: np.ndarray, desired_deg: np.ndarray, measured_deg: np.ndarray,
+                   lines_hz) -> dict:
+    """The error ``desired - measured`` split by :func:`split_series`, with each line's amplitude
+    ratio and lag. Returns ``rmse``, ``at_lines``, ``off_lines``, ``off_lines_high`` [deg] and
+    ``lines``, a list of ``(hz, amplitude_ratio, lag_ms, error_amplitude_deg)``."""
+    d = np.asarray(desired_deg, dtype=np.float64)
+    m = np.asarray(measured_deg, dtype=np.float64)
+    err = split_series(time_s, d - m, lines_hz)
+    cd, cm = (split_series(time_s, y, lines_hz)["coefficients"] for y in (d, m))
     lines = []
     for i, f in enumerate(lines_hz):
         zd = complex(cd[1 + 2 * i], cd[2 + 2 * i])  # a sin + b cos = |z| sin(w t + arg z)
@@ -71,10 +88,9 @@ def split_at_lines(time_s: np.ndarray, desired_deg: np.ndarray, measured_deg: np
         lag = (np.angle(zd) - np.angle(zm)) / (2 * np.pi * f) * 1e3
         lag = (lag + period_ms / 2) % period_ms - period_ms / 2
         lines.append((float(f), abs(zm) / abs(zd) if abs(zd) else float("nan"), float(lag),
-                      float(np.hypot(ce[1 + 2 * i], ce[2 + 2 * i]))))
-    return {"rmse": float(np.sqrt(np.mean(e * e))), "at_lines": float(np.sqrt(np.mean(fitted * fitted))),
-            "off_lines": float(np.sqrt(np.mean(rest * rest))),
-            "off_lines_high": float(np.sqrt(np.mean(np.fft.irfft(spectrum, t.size) ** 2))), "lines": lines}
+                      err["amplitudes"][i]))
+    return {"rmse": err["rms"], "at_lines": err["at_lines"], "off_lines": err["off_lines"],
+            "off_lines_high": err["off_lines_high"], "lines": lines}
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -82,6 +98,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("run_dir")
     ap.add_argument("phases", nargs="*", help="phase names (default: every phase with learning off)")
     ap.add_argument("--skip-s", type=float, default=SKIP_S, help="the start of each trial left out [s]")
+    ap.add_argument("--field", default=None,
+                    help="split this trace field itself (e.g. u_ff_kpa, in its unit) instead of the error")
     args = ap.parse_args(argv)
     run = RunDir(Path(args.run_dir))
     if not (run.file(RunDir.TRACE).is_file() and run.has_config()):
@@ -94,15 +112,28 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: no phase named {', '.join(unknown)} in {args.run_dir}", file=sys.stderr)
         return 2
     phases = [ph for ph in cfg.phases if (ph.name in args.phases if args.phases else not ph.learning)]
+    if args.field and args.field not in TRACE_FIELDS:
+        print(f"error: --field: no trace field {args.field!r} (one of {', '.join(TRACE_FIELDS)})", file=sys.stderr)
+        return 2
     skip = round(args.skip_s / cfg.dt_s)
-    print(f"{'phase':16s} {'trial':>5s} {'rmse':>6s} {'at lines':>8s} {'off lines':>9s} {'>3 Hz':>6s}  "
-          "per line: Hz ratio lag[ms] error[deg]")
+    if args.field:
+        print(f"{'phase':16s} {'trial':>5s} {'rms':>6s} {'at lines':>8s} {'off lines':>9s} {'>3 Hz':>6s}  "
+              f"per line: Hz amplitude ({args.field} itself, not the error)")
+    else:
+        print(f"{'phase':16s} {'trial':>5s} {'rmse':>6s} {'at lines':>8s} {'off lines':>9s} {'>3 Hz':>6s}  "
+              "per line: Hz ratio lag[ms] error[deg]")
     shown = 0
 
     def show(name: str, label: str, s: dict, lines_hz) -> None:
-        out = split_at_lines(s["time_s"][skip:], s["desired_deg"][skip:], s["measured_deg"][skip:], lines_hz)
-        per_line = "" if len(lines_hz) > MAX_LINES_SHOWN else "  " + " | ".join(
-            f"{hz:g} {ratio:.3f} {lag:+.0f} {err:.3f}" for hz, ratio, lag, err in out["lines"])
+        t = s["time_s"][skip:]
+        if args.field:
+            out = split_series(t, s[args.field][skip:], lines_hz)
+            out["rmse"] = out["rms"]
+            shown_lines = [f"{hz:g} {a:.3f}" for hz, a in zip(lines_hz, out["amplitudes"])]
+        else:
+            out = split_at_lines(t, s["desired_deg"][skip:], s["measured_deg"][skip:], lines_hz)
+            shown_lines = [f"{hz:g} {ratio:.3f} {lag:+.0f} {err:.3f}" for hz, ratio, lag, err in out["lines"]]
+        per_line = "" if len(lines_hz) > MAX_LINES_SHOWN else "  " + " | ".join(shown_lines)
         print(f"{name:16s} {label:>5s} {out['rmse']:6.3f} {out['at_lines']:8.3f} {out['off_lines']:9.3f} "
               f"{out['off_lines_high']:6.3f}{per_line}")
 
@@ -118,7 +149,8 @@ def main(argv: list[str] | None = None) -> int:
             if not same or traj == same[0][0]:
                 same.append((traj, s))
         if len(same) > 1:
-            mean = dict(same[0][1], measured_deg=np.mean([s["measured_deg"] for _, s in same], axis=0))
+            field = args.field or "measured_deg"
+            mean = dict(same[0][1], **{field: np.mean([s[field] for _, s in same], axis=0)})
             show(ph.name, "mean", mean, same[0][0].lines_hz)
     if not shown:
         print(f"error: no recorded trial of a periodic reference in {args.run_dir}", file=sys.stderr)

@@ -90,5 +90,12 @@ def test_the_script_on_a_run_prints_each_trial_and_the_mean_and_refuses_a_bad_ph
     assert rows[0][2:] == rows[1][2:] == rows[2][2:]
     rmse, at, off = map(float, rows[0][2:5])
     assert rmse ** 2 == pytest.approx(at ** 2 + off ** 2, abs=2e-3)  # printed to 3 digits
+    # a field split itself: the desired angle is its lines and nothing else
+    assert error_lines.main([str(run_dir), "pd_a", "--field", "desired_deg"]) == 0
+    rows = [line.split() for line in capsys.readouterr().out.splitlines()[1:]]
+    assert all(float(r[4]) == 0.0 and float(r[2]) == pytest.approx(float(r[3]), abs=1e-3) for r in rows)
+    assert [float(r[7]) for r in rows[:1]] == pytest.approx([10.0], abs=1e-3)  # the 0.5 Hz line's amplitude
     assert error_lines.main([str(run_dir), "pd_c"]) == 2
     assert "no phase named pd_c" in capsys.readouterr().err
+    assert error_lines.main([str(run_dir), "--field", "torque"]) == 2
+    assert "no trace field 'torque'" in capsys.readouterr().err
