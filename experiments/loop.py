@@ -133,9 +133,9 @@ def reference(traj: Trajectory, steps: int, dt_s: float, lead_s: float = 0.0,
     (``feedforward_preview_kind``): ``shift``, ``traj.desired(k * dt_s + lead_s)``; ``lead``,
     ``(q + lead_s qdot, qdot + lead_s qddot)`` at ``k * dt_s``."""
     if kind == "lead" and lead_s:
-        values = [traj.desired(k * dt_s) for k in range(steps)]
-        return ([q + lead_s * v for q, v in values],
-                [v + lead_s * traj.acceleration(k * dt_s) for k, (_, v) in enumerate(values)])
+        qs, vs = reference(traj, steps, dt_s)  # the state at t, which the loop has asked for already
+        return ([q + lead_s * v for q, v in zip(qs, vs)],
+                [v + lead_s * traj.acceleration(k * dt_s) for k, v in enumerate(vs)])
     values = [traj.desired(k * dt_s + lead_s) for k in range(steps)]  # (+ 0.0 leaves k dt_s as it is)
     return [v[0] for v in values], [v[1] for v in values]
 
