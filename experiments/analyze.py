@@ -184,11 +184,7 @@ def _main(argv: list[str] | None) -> int:
     from .rundir import RunDir
 
     run = RunDir(args.run_dir)
-    try:
-        is_run = run.file(RunDir.TRACE).is_file() and run.has_config()
-    except OSError:  # a path the file system refuses (a name too long)
-        is_run = False
-    if not is_run:
+    if not (run.has_traces() and run.has_config()):
         print(f"error: {args.run_dir} is not a run directory (needs config.yaml and trace.npz)", file=sys.stderr)
         return 2
     try:

@@ -144,6 +144,12 @@ class RunDir:
         except OSError:  # a path the file system refuses (a name too long)
             return False
 
+    def has_traces(self) -> bool:
+        try:
+            return self.file(self.TRACE).is_file()
+        except OSError:  # a path the file system refuses (a name too long)
+            return False
+
     def load_config(self):
         """The run's :class:`experiments.config.Config` (:class:`~experiments.configfile.ConfigError`
         if the file is invalid)."""

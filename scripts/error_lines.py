@@ -102,7 +102,7 @@ def main(argv: list[str] | None = None) -> int:
                     help="split this trace field itself (e.g. u_ff_kpa, in its unit) instead of the error")
     args = ap.parse_args(argv)
     run = RunDir(Path(args.run_dir))
-    if not (run.file(RunDir.TRACE).is_file() and run.has_config()):
+    if not (run.has_traces() and run.has_config()):
         print(f"error: {args.run_dir} is not a run directory (needs config.yaml and trace.npz)", file=sys.stderr)
         return 2
     cfg = run.load_config()
