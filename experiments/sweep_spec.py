@@ -13,6 +13,12 @@ A sweep file::
     seeds: [0, 1, 2]                 # every grid point runs once per seed
     set: {phases.1.trials: 10}       # optional fixed overrides, applied first
 
+``base`` may also name another sweep file: this sweep then runs on that sweep's base config
+with that sweep's ``set:`` first (less any key this file sets or sweeps) and this file's
+``set:`` after it; ``grid`` and ``seeds`` are this file's own. So "the same references at a
+narrower hold band" is one line of ``set:`` over the sweep that names the references, and
+both give the same ``--set`` lines for what they share.
+
 A grid value ``null`` keeps the base config's value (after ``set``; named ``base`` in run
 directory names), and ``{times: k}`` is ``k`` times it (named ``x<k>``), so an ablation file states
 its question relative to the main config and stays valid when that config is retuned. The
@@ -86,7 +92,7 @@ class Sweep:
     base_data: dict = dataclasses.field(compare=False, repr=False)
     axes: tuple[Axis, ...]
     seeds: tuple[int, ...]
-    fixed: tuple[str, ...]  #: the ``set:`` overrides as ``key=value`` strings
+    fixed: tuple[str, ...]  #: the ``set:`` overrides as ``key=value`` strings (a base sweep's first)
     runs: tuple[SweepRun, ...]
 
     @property
@@ -261,10 +267,23 @@ def _init_weights_problems(runs: list[SweepRun], src: str, base_src: str) -> lis
     return problems
 
 
-def load_sweep(path: str | Path) -> Sweep:
-    """Read a sweep file and resolve every grid point x seed; :class:`ConfigError` lists all problems."""
+def is_sweep_data(data: Any) -> bool:
+    """Whether a file's mapping is a sweep file rather than a config (a config has no grid or seeds)."""
+    return isinstance(data, dict) and ("grid" in data or "seeds" in data)
+
+
+def _override_key(override: str) -> str:
+    return override.split("=", 1)[0]
+
+
+def load_sweep(path: str | Path, _chain: tuple[Path, ...] = ()) -> Sweep:
+    """Read a sweep file and resolve every grid point x seed; :class:`ConfigError` lists all problems.
+
+    ``_chain`` holds the sweep files that named this one as their ``base`` (a loop is an error).
+    """
     path = Path(path)
     src = str(path)
+    chain = _chain + (Path(os.path.abspath(path)),)
     data = read_yaml(path)
     problems: list[tuple[str, str, str]] = []
     for key in data:
@@ -279,9 +298,10 @@ def load_sweep(path: str | Path) -> Sweep:
     base = data.get("base")
     base_path = None
     base_data: dict = {}
+    inherited: tuple[str, ...] = ()  # the ``set:`` of a sweep named as base, as key=value strings
     if not isinstance(base, str) or not base:
-        problems.append((src, "base", f"must be the path of the base config, relative to the sweep file, "
-                                      f"got {quote(base)}"))
+        problems.append((src, "base", f"must be the path of the base config or sweep file, relative to the "
+                                      f"sweep file, got {quote(base)}"))
     else:
         base_path = Path(os.path.normpath(path.parent / base))
         try:
@@ -289,6 +309,19 @@ def load_sweep(path: str | Path) -> Sweep:
         except ConfigError as err:
             problems.extend((src, "base", f"{b_src}: {msg}") for b_src, _, msg in err.problems)
             base_path = None
+        if base_path is not None and is_sweep_data(base_data):
+            if Path(os.path.abspath(base_path)) in chain:
+                shown = " -> ".join(str(p) for p in chain + (Path(os.path.abspath(base_path)),))
+                problems.append((src, "base", f"sweep files name each other as base in a loop: {shown}"))
+                base_path = None
+            else:
+                try:
+                    parent = load_sweep(base_path, chain)
+                except ConfigError as err:  # the parent's own problems, each naming its file
+                    problems.extend(err.problems)
+                    base_path = None
+                else:
+                    base_path, base_data, inherited = parent.base_path, parent.base_data, parent.fixed
 
     axes = _parse_axes(src, data.get("grid"), problems)
     seeds = _parse_seeds(src, data.get("seeds"), problems)
@@ -304,6 +337,8 @@ def load_sweep(path: str | Path) -> Sweep:
             if key in swept:
                 problems.append((src, f"set.{key}", "is swept in grid too; keep it in one place"))
             fixed.append(f"{key}={yaml_value(value)}")
+    own = {_override_key(o) for o in fixed} | swept
+    fixed[:0] = [o for o in inherited if _override_key(o) not in own]
 
     if problems or base_path is None:
         raise ConfigError(problems)

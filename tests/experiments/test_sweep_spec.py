@@ -111,6 +111,49 @@ def test_null_keeps_the_base_value_and_times_scales_it(tmp_path):
     assert "grid.pd.kp.0: times must be a finite number" in text
 
 
+def test_a_sweep_named_as_base_lends_its_config_and_set(tmp_path):
+    write_sweep(tmp_path, (
+        "grid: {teaching.signal: [error, pd_output]}\nseeds: [0, 1]\n"
+        "set: {trajectory.duration_s: 0.3, phases.1.trials: 1, pd.kp: 2.0e+6, pd.kd: 3.0e+4}\n"
+    ), name="parent")
+    child = tmp_path / "child.yaml"
+    child.write_text("base: parent.yaml\ngrid: {pd.kd: [1.0e+4]}\nseeds: [5]\nset: {pd.kp: 1.5e+6}\n")
+    sweep = sweep_spec.load_sweep(child)
+    assert sweep.base_path == BASE  # the parent's config, not the parent sweep file
+    # the parent's set: first, less pd.kp (set here) and pd.kd (swept here); grid and seeds are the child's
+    assert sweep.fixed == ("trajectory.duration_s=0.3", "phases.1.trials=1", "pd.kp=1500000.0")
+    (run,) = sweep.runs
+    assert run.overrides == sweep.fixed + ("pd.kd=10000.0", "seed=5")
+    cfg = run.config
+    assert (cfg.pd.kp, cfg.pd.kd, cfg.seed, cfg.trajectory.duration_s) == (1.5e6, 1.0e4, 5, 0.3)
+    # the parent's own teaching.signal grid is not inherited: the base config's value stays
+    assert cfg.teaching.signal == config_from_dict(sweep.base_data, str(BASE), []).teaching.signal
+    # the same as a flat sweep that writes the parent's lines out
+    flat = write_sweep(tmp_path, (
+        "grid: {pd.kd: [1.0e+4]}\nseeds: [5]\n"
+        "set: {trajectory.duration_s: 0.3, phases.1.trials: 1, pd.kp: 1.5e+6}\n"
+    ), name="flat")
+    (flat_run,) = sweep_spec.load_sweep(flat).runs
+    assert flat_run.overrides == run.overrides and flat_run.config == cfg
+
+
+def test_a_bad_or_looping_base_sweep_is_named(tmp_path, capsys):
+    parent = write_sweep(tmp_path, "grid: {pd.kpp: [1]}\nseeds: [0]\n", name="parent")
+    child = tmp_path / "child.yaml"
+    child.write_text("base: parent.yaml\ngrid: {pd.kp: [1.0e+6]}\nseeds: [0]\n")
+    with pytest.raises(ConfigError) as info:
+        sweep_spec.load_sweep(child)
+    assert f"{parent}: grid.pd.kpp: no such key in the config schema" in str(info.value)
+
+    a, b = tmp_path / "a.yaml", tmp_path / "b.yaml"
+    a.write_text("base: b.yaml\ngrid: {pd.kp: [1.0e+6]}\nseeds: [0]\n")
+    b.write_text("base: a.yaml\ngrid: {pd.kp: [2.0e+6]}\nseeds: [0]\n")
+    assert sweep_cli.main([str(a), "--out", str(tmp_path / "runs")]) == 2
+    err = capsys.readouterr().err
+    assert "Traceback" not in err and "name each other as base in a loop" in err
+    assert not (tmp_path / "runs").exists()
+
+
 def test_long_run_names_stay_short_and_distinct():
     a = sweep_spec.run_name([("x." * 60 + "a", 1)], 0)
     b = sweep_spec.run_name([("x." * 60 + "a", 2)], 0)
