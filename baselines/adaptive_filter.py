@@ -32,10 +32,12 @@ Basis (``basis``), computed from the MF-delayed inputs, in this order:
       p_g = G_a(q_d) G_b(qdot_d) + m G_a(q) G_b(qdot),   G_a(x) = exp(-(x - c_a)^2 / (2 sigma^2))
 
   centres evenly spaced over ``angle_range_rad`` / ``velocity_range_rad_s`` (both ends included;
-  a single one in the middle, with the range's width as its spacing), ``sigma = rf_width x``
-  centre spacing, inputs clipped to the ranges first (the edge cells code saturation; to
-  ``angle_clip_rad`` / ``velocity_clip_rad_s`` when set), ``m`` the
-  ``measured_weight`` (as the SNN's encoding: the measured state drives the same cells).
+  a single one in the middle, with the range's width as its spacing; with
+  ``velocity_field_scale_rad_s`` s the velocity centres evenly spaced in ``asinh(v / s)``, each
+  with its local spacing), ``sigma = rf_width x`` centre spacing, inputs clipped to the ranges
+  first (the edge cells code saturation; to ``angle_clip_rad`` / ``velocity_clip_rad_s`` when
+  set), ``m`` the ``measured_weight`` (as the SNN's encoding: the measured state drives the same
+  cells).
 - ``filters``: the inputs normalised to the ranges, ``z = (x - mid) / half_width`` for the
   desired angle and velocity (and ``m`` times the normalised measured ones when ``m > 0``), raw
   (``filter_include_raw``) and through first-order low-passes, one per time constant
@@ -119,6 +121,10 @@ class AdaptiveFilterParams:
     #: ``encoding.angle_clip_rad``; the filters' normalisation keeps the range [rad]
     angle_clip_rad: tuple[float, ...] | None = None
     velocity_clip_rad_s: tuple[float, ...] | None = None  #: the same for velocity [rad/s]
+    #: None: velocity centres evenly spaced; a scale ``s``: evenly spaced in ``asinh(v / s)``, each
+    #: sigma ``rf_width`` times the local spacing, as the SNN's ``encoding.velocity_field_scale_rad_s``
+    #: (dense, narrow Gaussians for ``|v|`` below about ``s``) [rad/s]
+    velocity_field_scale_rad_s: float | None = None
     rf_width: float = 1.0  #: Gaussian sigma in units of the centre spacing [-]
     filter_time_constants_ms: tuple[float, ...] = (50.0, 200.0)  #: low-pass taus of the bank [ms]
     filter_include_raw: bool = True  #: the unfiltered normalised inputs are basis signals too
@@ -151,6 +157,8 @@ class AdaptiveFilterParams:
             if getattr(self, name) is not None:
                 check_range(problems, name, getattr(self, name), unit)
         check_positive(problems, "rf_width", self.rf_width, "-")
+        if self.velocity_field_scale_rad_s is not None:
+            check_positive(problems, "velocity_field_scale_rad_s", self.velocity_field_scale_rad_s, "rad/s")
         taus = self.filter_time_constants_ms
         if not (isinstance(taus, tuple) and all(is_number(t) and t > 0 for t in taus)):
             problems.append(("filter_time_constants_ms", f"must be a list of finite numbers > 0 [ms], got {taus!r}"))
@@ -188,12 +196,21 @@ def delay_problems(params: AdaptiveFilterParams, dt_ms: float) -> Problems:
     return found
 
 
-def _centres(n: int, value_range: tuple[float, ...]) -> tuple[np.ndarray, float]:
-    """``n`` centres over ``[low, high]`` (both ends) and their spacing (the width for n = 1)."""
+def _centres(n: int, value_range: tuple[float, ...], scale: float | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """``n`` centres over ``[low, high]`` (both ends) and each one's spacing (the width for n = 1).
+
+    With ``scale`` s the centres are evenly spaced in ``u = asinh(x / s)`` instead, ``x = s
+    sinh(u)``, and a centre's spacing is the local ``s cosh(u) du``.
+    """
     low, high = value_range
-    if n == 1:
-        return np.array([(low + high) / 2.0]), high - low
-    return np.linspace(low, high, n), (high - low) / (n - 1)
+    if scale is None:
+        if n == 1:
+            return np.array([(low + high) / 2.0]), np.array([high - low])
+        return np.linspace(low, high, n), np.full(n, (high - low) / (n - 1))
+    u_low, u_high = float(np.arcsinh(low / scale)), float(np.arcsinh(high / scale))
+    u = np.array([(u_low + u_high) / 2.0]) if n == 1 else np.linspace(u_low, u_high, n)
+    du = (u_high - u_low) / max(n - 1, 1)
+    return scale * np.sinh(u), scale * np.cosh(u) * du
 
 
 class AdaptiveFilter:
@@ -222,7 +239,7 @@ class AdaptiveFilter:
         self._use_rbf = p.basis in ("rbf", "rbf+filters")
         self._use_filters = p.basis in ("filters", "rbf+filters")
         ca, sa = _centres(p.rbf_grid[0], p.angle_range_rad)
-        cv, sv = _centres(p.rbf_grid[1], p.velocity_range_rad_s)
+        cv, sv = _centres(p.rbf_grid[1], p.velocity_range_rad_s, p.velocity_field_scale_rad_s)
         self._rbf_centres = (ca, cv)
         self._rbf_inv_2var = (0.5 / (p.rf_width * sa) ** 2, 0.5 / (p.rf_width * sv) ** 2)
         clips = (p.angle_clip_rad or p.angle_range_rad, p.velocity_clip_rad_s or p.velocity_range_rad_s)

@@ -7,6 +7,10 @@ over the configured range and fires with probability ``r_i dt`` per step::
 
     r_i(x) = r_base + (r_max - r_base) exp(-(x - c_i)^2 / (2 sigma^2)),  sigma = rf_width * spacing
 
+With ``velocity_field_scale_rad_s`` s the two velocity groups' centres are evenly spaced in
+``u = asinh(v / s)`` instead, ``c_i = s sinh(u_i)``, and each fibre's sigma is ``rf_width`` times
+its local spacing, ``s cosh(u_i) du`` (:func:`receptive_fields`): dense, narrow fields near 0.
+
 With ``encoding.contexts`` K > 1, ``K context_fibres`` fibres follow the four groups: a fifth
 variable, the context label ``k`` of :attr:`MossyFibreEncoder.context` (0 to K - 1, set per phase),
 with ``context_fibres`` fibres centred on each label and ``1 / sigma`` of :data:`CONTEXT_INV_SIGMA`
@@ -53,7 +57,7 @@ from cerebellum_snn.scaling import grid_copies, mf_copies
 CONTEXT_INV_SIGMA = 1.0e3
 
 __all__ = ["CONTEXT_INV_SIGMA", "MossyFibreEncoder", "OliveEncoder", "context_label", "mossy_fibre_problems",
-           "olive_problems", "receptive_field_centres"]
+           "olive_problems", "receptive_field_centres", "receptive_fields"]
 
 
 def _per_step_problems(name: str, rate_hz: float, dt_ms: float) -> Problems:
@@ -92,6 +96,24 @@ def receptive_field_centres(n: int, value_range: tuple[float, ...]) -> np.ndarra
     return np.linspace(low, high, n)
 
 
+def receptive_fields(n: int, value_range: tuple[float, ...], rf_width: float,
+                     scale: float | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Centres and sigmas of ``n`` fields over ``value_range``.
+
+    ``scale`` None: evenly spaced, sigma ``rf_width`` times the spacing. A scale ``s``: evenly
+    spaced in ``u = asinh(x / s)``, ``x_i = s sinh(u_i)``, and sigma ``rf_width s cosh(u_i) du``,
+    ``rf_width`` times the local spacing ``dx/du du``: near 0 the fields are about ``s du`` apart,
+    at ``|x| >> s`` about ``|x| du``.
+    """
+    low, high = value_range
+    if scale is None:
+        centres = receptive_field_centres(n, value_range)
+        return centres, np.full(n, rf_width * (high - low) / max(n - 1, 1))
+    u = receptive_field_centres(n, (float(np.arcsinh(low / scale)), float(np.arcsinh(high / scale))))
+    du = (u[-1] - u[0]) / max(n - 1, 1) if n > 1 else float(np.arcsinh(high / scale) - np.arcsinh(low / scale))
+    return scale * np.sinh(u), rf_width * scale * np.cosh(u) * du
+
+
 class MossyFibreEncoder:
     """Joint state (rad, rad/s) -> MF spikes (Bernoulli or regular) with Gaussian receptive fields.
 
@@ -127,9 +149,11 @@ class MossyFibreEncoder:
         per_copy = n // n_mf_copies
         #: centres of all fibres, in group order (desired angle, desired velocity, measured angle,
         #: measured velocity or desired acceleration) [rad, rad/s or rad/s^2]
-        self.centres = np.concatenate([np.tile(receptive_field_centres(per_copy, r), n_mf_copies) for r in ranges])
-        spacing = lambda r: (r[1] - r[0]) / max(per_copy - 1, 1)  # noqa: E731
-        self._inv_sigma = 1.0 / np.repeat([encoding.rf_width * spacing(r) for r in ranges], n)
+        v_scale = encoding.velocity_field_scale_rad_s
+        scales = [None, v_scale, None, None if self.acceleration else v_scale]
+        fields = [receptive_fields(per_copy, r, encoding.rf_width, sc) for r, sc in zip(ranges, scales)]
+        self.centres = np.concatenate([np.tile(c, n_mf_copies) for c, _ in fields])
+        self._inv_sigma = 1.0 / np.concatenate([np.tile(sd, n_mf_copies) for _, sd in fields])
         angle_clip = encoding.angle_clip_rad or encoding.angle_range_rad
         velocity_clip = encoding.velocity_clip_rad_s or encoding.velocity_range_rad_s
         clips = [angle_clip, velocity_clip, angle_clip, ranges[3] if self.acceleration else velocity_clip]

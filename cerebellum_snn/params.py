@@ -269,6 +269,11 @@ class EncodingParams:
     angle_clip_rad: tuple[float, ...] | None = None
     #: the same for the velocities (None: ``velocity_range_rad_s``) [rad/s]
     velocity_clip_rad_s: tuple[float, ...] | None = None
+    #: None: the velocity fibres' centres evenly spaced over ``velocity_range_rad_s``. A scale
+    #: ``s``: evenly spaced in ``asinh(v / s)`` instead, each sigma ``rf_width`` times the local
+    #: spacing, so fields are dense and narrow for ``|v|`` below about ``s`` and wider beyond it
+    #: (the same range and number of fibres; the granule grid's velocity bins follow) [rad/s]
+    velocity_field_scale_rad_s: float | None = None
     #: the fourth MF group codes the desired acceleration instead of the measured velocity: the
     #: backward difference of the desired velocity, ``(qdot_d[k] - qdot_d[k-1]) / dt`` (0 on a
     #: trial's first step), with centres over ``acceleration_range_rad_s2``; on the GR it feeds
@@ -329,6 +334,8 @@ class EncodingParams:
             if getattr(self, name) is not None:
                 _check_range(problems, name, getattr(self, name), unit)
         _check_positive(problems, self, ("rf_width", "mf_max_rate_hz", "io_max_rate_hz"), "")
+        if self.velocity_field_scale_rad_s is not None:
+            _check_positive(problems, self, ("velocity_field_scale_rad_s",), "rad/s")
         _check_non_negative(problems, self, ("mf_baseline_rate_hz", "io_baseline_rate_hz", "measured_weight"), "")
         if not (
             isinstance(self.gr_grid, tuple)

@@ -192,6 +192,28 @@ def test_a_clip_narrower_than_the_range_holds_the_gaussians_at_its_edge():
     assert b[9:] == pytest.approx([0.6, 0.8], rel=1e-12)
 
 
+def test_velocity_gaussians_dense_near_zero_follow_asinh_spacing():
+    """With ``velocity_field_scale_rad_s`` 0.5 and 3 velocity centres over (-1.5, 1.5), by hand:
+    u = (-asinh 3, 0, asinh 3), centres (-1.5, 0, 1.5), du = asinh 3, sigmas rf_width * 0.5 *
+    (sqrt 10, 1, sqrt 10) * du. The Gaussian at (0 rad, 0 rad/s) seen from (0, 0.2) is then
+    exp(-(0.2 / sigma_0)^2 / 2) with sigma_0 = 0.5 du rf_width; the angle Gaussians keep the even
+    spacing (0.5 rad for 3 over (-0.5, 0.5))."""
+    p = AdaptiveFilterParams(basis="rbf", rbf_grid=(3, 3), rf_width=1.0, bias=False, velocity_field_scale_rad_s=0.5)
+    du = math.asinh(3.0)
+    b = AdaptiveFilter(p).basis(np.array([0.1, 0.2, 0.0, 0.0])).copy()
+    angle = math.exp(-0.5 * (0.1 / 0.5) ** 2)  # the middle angle Gaussian, centre 0
+    assert b[4] == pytest.approx(angle * math.exp(-0.5 * (0.2 / (0.5 * du)) ** 2), rel=1e-12)
+    edge = 0.5 * math.sqrt(10.0) * du
+    assert b[5] == pytest.approx(angle * math.exp(-0.5 * ((0.2 - 1.5) / edge) ** 2), rel=1e-12)
+    # a scale far above the range is the even spacing (limiting case)
+    far = dataclasses.replace(p, velocity_field_scale_rad_s=1.0e5)
+    even = dataclasses.replace(p, velocity_field_scale_rad_s=None)
+    x = np.array([0.1, 0.7, 0.0, 0.0])
+    np.testing.assert_allclose(AdaptiveFilter(far).basis(x), AdaptiveFilter(even).basis(x), rtol=1e-8)
+    with pytest.raises(ParameterError, match="velocity_field_scale_rad_s"):
+        AdaptiveFilterParams(velocity_field_scale_rad_s=-1.0)
+
+
 def test_defaults_mirror_the_snn_delays_and_encoding():
     p = AdaptiveFilterParams()
     assert (p.mf_delay_ms, p.io_delay_ms, p.eligibility_ms) == (0.0, 100.0, 100.0)

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from cerebellum_snn.encoding import MossyFibreEncoder, OliveEncoder, receptive_field_centres
+from cerebellum_snn.encoding import MossyFibreEncoder, OliveEncoder, receptive_field_centres, receptive_fields
 from cerebellum_snn.params import EncodingParams, ParameterError, SizeParams
 
 
@@ -30,6 +30,38 @@ def test_rate_at_a_centre_is_the_maximum_and_one_spacing_away_exp_minus_half():
     far = mf.probabilities((10.0, 0.0), (0.0, 0.0))
     assert far[n - 1] == pytest.approx(0.4) and far[0] < 1e-6
     assert spacing > 0
+
+
+def test_velocity_fields_dense_near_zero_follow_asinh_spacing():
+    """With ``velocity_field_scale_rad_s`` s the centres are s sinh(u_i), u_i evenly spaced over
+    [asinh(low / s), asinh(high / s)]; each sigma is rf_width s cosh(u_i) du. By hand, for 3
+    fibres over (-1, 1) with s = 0.5: u = (-asinh 2, 0, asinh 2), centres (-1, 0, 1), du = asinh 2,
+    sigmas rf_width * 0.5 * (sqrt 5, 1, sqrt 5) * asinh 2."""
+    du = math.asinh(2.0)
+    c, sd = receptive_fields(3, (-1.0, 1.0), 1.5, 0.5)
+    assert np.allclose(c, [-1.0, 0.0, 1.0])
+    assert np.allclose(sd, 1.5 * 0.5 * du * np.array([math.sqrt(5.0), 1.0, math.sqrt(5.0)]))
+    # limiting case: a scale far above the range gives the even spacing and sigma = rf_width * spacing
+    c, sd = receptive_fields(20, (-1.5, 1.5), 1.5, 1.0e4)
+    even, even_sd = receptive_fields(20, (-1.5, 1.5), 1.5)
+    assert np.allclose(c, even, rtol=0, atol=1e-7) and np.allclose(sd, even_sd, rtol=1e-7)
+    # the encoder: only the two velocity groups move; a fibre fires at r_max at its centre and at
+    # r_max exp(-1/2) one of its own sigmas away; the angle fibres keep the even spacing
+    sizes = SizeParams()
+    enc = EncodingParams(mf_max_rate_hz=400.0, rf_width=1.5, velocity_field_scale_rad_s=0.3)
+    mf = MossyFibreEncoder(sizes, enc, 1.0, np.random.default_rng(0))
+    n = sizes.mf_per_variable
+    vc, vsd = receptive_fields(n, enc.velocity_range_rad_s, 1.5, 0.3)
+    assert np.allclose(mf.centres[n : 2 * n], vc) and np.allclose(mf.centres[3 * n : 4 * n], vc)
+    assert np.allclose(mf.centres[:n], receptive_field_centres(n, enc.angle_range_rad))
+    k = 12
+    p = mf.probabilities((0.0, vc[k] + vsd[k]), (0.0, vc[k]))
+    assert p[n + k] == pytest.approx(0.4 * math.exp(-0.5)) and p[3 * n + k] == pytest.approx(0.4)
+    # near 0 the fields are narrower than the even code's, at the range's edge wider
+    assert vsd[n // 2] < even_sd[0] < vsd[-1]
+    with pytest.raises(ParameterError) as info:
+        EncodingParams(velocity_field_scale_rad_s=0.0)
+    assert [name for name, _ in info.value.problems] == ["velocity_field_scale_rad_s"]
 
 
 def test_bernoulli_code_fires_at_the_rate_on_average():
