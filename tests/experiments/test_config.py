@@ -14,6 +14,8 @@ from plant.trajectory import Trajectory
 
 REPO = Path(__file__).resolve().parents[2]
 SHIPPED = sorted((REPO / "configs").glob("*.yaml")) + sorted((REPO / "configs" / "protocols").glob("*.yaml"))
+#: the diagnostic configs under scripts/, which docs cite by command: they must load too
+SCRIPT_CONFIGS = sorted((REPO / "scripts").glob("*.yaml"))
 
 
 def test_there_are_shipped_configs():
@@ -21,7 +23,7 @@ def test_there_are_shipped_configs():
     assert {"ff_pd.yaml", "pd.yaml"} <= names
 
 
-@pytest.mark.parametrize("path", SHIPPED, ids=lambda p: p.name)
+@pytest.mark.parametrize("path", SHIPPED + SCRIPT_CONFIGS, ids=lambda p: p.name)
 def test_shipped_config_loads_and_round_trips(path):
     cfg = load_config(path)
     again = config_from_dict(read_yaml_text(dump_config(cfg)), "resolved")
