@@ -406,6 +406,13 @@ def test_protocol_configs_use_the_main_jobs_model(path):
         other["phases"], other["name"] = warm["phases"], warm["name"]
         assert other == warm and yaml.safe_load(path.read_text())["name"] == path.stem
         return
+    if path.stem == "generalize_mixed_slow_velocity":  # generalize_mixed_rich.yaml with velocity fields
+        # dense near zero for both learners: those two keys only
+        dense = ["cerebellum.encoding.velocity_field_scale_rad_s=0.3", "adaptive_filter.velocity_field_scale_rad_s=0.3",
+                 f"name={path.stem}"]
+        assert other == to_plain(load_config(REPO / "configs" / "protocols" / "generalize_mixed_rich.yaml", dense))
+        assert yaml.safe_load(path.read_text())["name"] == path.stem
+        return
     for key in ("dt_ms", "trajectory", "plant", "pd", "teaching", "cerebellum", "adaptive_filter", "ilc", "runtime"):
         assert main[key] == other[key], key
     assert cfg.protocol.kind != "none"

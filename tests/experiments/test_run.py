@@ -18,6 +18,11 @@ from helpers.runs import _run
 
 REPO = Path(__file__).resolve().parents[2]
 SHIPPED = sorted((REPO / "configs").glob("*.yaml")) + sorted((REPO / "configs" / "protocols").glob("*.yaml"))
+#: configs that are another shipped config plus keys the unit tests cover, and that take minutes
+#: even shortened (4,000 granule cells): their end-to-end run is in the opt-in slow group
+#: (test_protocols.py asserts what they add to the config they copy)
+SLOW_COPIES = {"generalize_mixed_slow_velocity.yaml"}
+END_TO_END = [pytest.param(p, marks=pytest.mark.slow) if p.name in SLOW_COPIES else p for p in SHIPPED]
 
 
 def short_duration(path: Path) -> float:
@@ -38,7 +43,7 @@ def shortened(path: Path) -> list[str]:
     return out
 
 
-@pytest.mark.parametrize("path", SHIPPED, ids=lambda p: p.name)
+@pytest.mark.parametrize("path", END_TO_END, ids=lambda p: p.name)
 def test_shipped_config_runs_end_to_end(path, tmp_path, capsys):
     args = [str(path), "--out", str(tmp_path)]
     for o in shortened(path):
