@@ -25,7 +25,7 @@ from pathlib import Path
 from typing import Any
 
 from . import sweep_report
-from .configfile import config_from_dict, config_header, dump_config
+from .configfile import ConfigError, config_from_dict, config_header, dump_config
 from .progress import progress_bar
 from .rundir import RunDir, RunDirBusy, RunDirError
 from .schema import MISSING, to_plain
@@ -166,6 +166,17 @@ def _flat(obj: Any, prefix: str = "") -> dict[str, Any]:
     return {prefix[:-1]: obj}
 
 
+def _stored_flat(stored: dict, run_dir: Path) -> dict[str, Any]:
+    """A finished run's stored config as today's loader reads it: a key added to the schema since
+    the run, which its config.yaml does not hold, takes its default, as for any config file that
+    leaves it out (a new key's default keeps what the code did before). A stored config the
+    loader refuses is compared as written."""
+    try:
+        return _flat(to_plain(config_from_dict(stored, str(run_dir / RunDir.CONFIG), [])))
+    except ConfigError:
+        return _flat(stored)
+
+
 def stale_problems(sweep: Sweep, sweep_dir: Path) -> list[tuple[str, str, str]]:
     """Finished run directories whose resolved config is not the one the sweep asks for now."""
     problems = []
@@ -175,7 +186,7 @@ def stale_problems(sweep: Sweep, sweep_dir: Path) -> list[tuple[str, str, str]]:
             continue
         stored = RunDir(run_dir).read_config_data()
         want = _flat(to_plain(run.config))
-        have = _flat(stored) if stored is not None else {}
+        have = _stored_flat(stored, run_dir) if stored is not None else {}
         differ = sorted(k for k in set(want) | set(have) if want.get(k, MISSING) != have.get(k, MISSING))
         if differ:
             shown = ", ".join(differ[:4]) + (" ..." if len(differ) > 4 else "")

@@ -72,3 +72,31 @@ def test_a_finished_run_of_another_config_is_refused(tmp_path, monkeypatch, caps
     assert sweep_cli.main([str(path), "--out", str(tmp_path / "runs")]) == 2
     err = capsys.readouterr().err
     assert "holds a finished run of another config (differs in trajectory.duration_s)" in err
+
+
+def test_a_finished_run_from_before_a_new_key_is_kept_if_the_sweep_leaves_the_key_at_its_default(
+        tmp_path, monkeypatch, capsys):
+    """A run directory written before a key existed holds no value for it; read by today's loader
+    the key takes its default, so the run is the sweep's run while the sweep leaves the key there,
+    and of another config once the sweep sets it."""
+    import yaml
+
+    monkeypatch.setattr(experiment_mod, "run_experiment", _fake_run(fail_gain=-1.0))
+    path = write_sweep(tmp_path, "grid: {cerebellum.decoding.gain_pa_per_hz: [250]}\nseeds: [0]\n" + TINY_SET)
+    with cf.ThreadPoolExecutor(1) as pool:
+        sweep_exec.run_sweep(sweep_spec.load_sweep(path), tmp_path / "runs", pool)
+    (run_dir,) = [p for p in (tmp_path / "runs" / "tiny").iterdir() if p.is_dir()]
+    config = run_dir / "config.yaml"
+    data = yaml.safe_load(config.read_text())
+    assert data["cerebellum"]["encoding"].pop("velocity_field_scale_rad_s", "absent") is None
+    config.write_text(yaml.safe_dump(data))  # as a run from before the key wrote it
+    monkeypatch.setattr(experiment_mod, "run_experiment", _fake_run(fail_gain=250.0))  # a rerun would fail
+    assert sweep_cli.main([str(path), "--out", str(tmp_path / "runs")]) == 0
+    assert json.loads((run_dir / "metrics.json").read_text())["status"] == "finished"
+
+    text = path.read_text()
+    assert "phases.1.trials: 1}" in text
+    path.write_text(text.replace("phases.1.trials: 1}", "phases.1.trials: 1, "
+                                 "cerebellum.encoding.velocity_field_scale_rad_s: 0.3}"))
+    assert sweep_cli.main([str(path), "--out", str(tmp_path / "runs")]) == 2
+    assert "differs in cerebellum.encoding.velocity_field_scale_rad_s" in capsys.readouterr().err
