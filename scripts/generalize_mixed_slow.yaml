@@ -8,7 +8,7 @@
 #   python -m experiments.run scripts/generalize_mixed_slow.yaml --set seed=S
 #   PYTHONPATH=. python scripts/error_lines.py RUN_DIR ff_sines
 # and compare with that sweep's lead column. The SNN alone on the three-sine sum gets worse, not
-# better (seeds 0-1), and so does its amplitude at the 0.2 Hz line.
+# better (seeds 0, 1, 3), and so does its amplitude at the 0.2 Hz line.
 name: generalize_mixed_slow
 seed: 0
 dt_ms: 1.0
