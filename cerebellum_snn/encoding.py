@@ -109,8 +109,9 @@ def receptive_fields(n: int, value_range: tuple[float, ...], rf_width: float,
     if scale is None:
         centres = receptive_field_centres(n, value_range)
         return centres, np.full(n, rf_width * (high - low) / max(n - 1, 1))
-    u = receptive_field_centres(n, (float(np.arcsinh(low / scale)), float(np.arcsinh(high / scale))))
-    du = (u[-1] - u[0]) / max(n - 1, 1) if n > 1 else float(np.arcsinh(high / scale) - np.arcsinh(low / scale))
+    u_range = (float(np.arcsinh(low / scale)), float(np.arcsinh(high / scale)))
+    u = receptive_field_centres(n, u_range)
+    du = (u_range[1] - u_range[0]) / max(n - 1, 1)  # for n = 1 the range's width, as the even code
     return scale * np.sinh(u), rf_width * scale * np.cosh(u) * du
 
 
