@@ -11,11 +11,17 @@ needs and a hostile file could use: a key written twice in one mapping (YAML wou
 one silently), a file larger than :data:`MAX_YAML_BYTES`, nesting deeper than
 :data:`MAX_YAML_DEPTH` and more than :data:`MAX_YAML_NODES` values once aliases are expanded (an
 "alias bomb"), or an alias that contains itself.
+
+A config file may be built on another (:func:`read_config_data`): ``base:`` names that config,
+relative to this file, and ``set:`` holds dotted keys over it, as ``--set`` lines would, before
+the command line's own. Such a file has no other keys, and its ``name`` is its file's stem unless
+``set:`` gives one. A base may itself have a base; a loop is an error.
 """
 
 from __future__ import annotations
 
 import copy
+import os
 import sys
 from pathlib import Path
 from typing import Any
@@ -228,8 +234,16 @@ def parse_override(text: str) -> tuple[str, Any]:
 
 def apply_override(data: dict, key: str, value: Any) -> None:
     """Set ``data[key]`` for a dotted key, creating mappings as needed; list items by index."""
+    try:
+        _set_key(data, key, value)
+    except ValueError as err:
+        raise ValueError(f"--set {key}: {err}") from None
+
+
+def _set_key(data: dict, key: str, value: Any) -> None:
+    """:func:`apply_override`; the ValueError names no source."""
     if field_hint(Config, key) is MISSING:
-        raise ValueError(f"--set {key}: {unknown_key(Config, key)}")
+        raise ValueError(unknown_key(Config, key))
     node: Any = data
     parts = key.split(".")
     for i, part in enumerate(parts):
@@ -237,7 +251,7 @@ def apply_override(data: dict, key: str, value: Any) -> None:
         if isinstance(node, list):
             idx = int(part) if part.isdigit() else -1
             if not 0 <= idx < len(node):
-                raise ValueError(f"--set {key}: index {part} is out of range (the list has {len(node)} items)")
+                raise ValueError(f"index {part} is out of range (the list has {len(node)} items)")
             if last:
                 node[idx] = value
             else:
@@ -253,14 +267,73 @@ def apply_override(data: dict, key: str, value: Any) -> None:
                         node[part] = {}
                 node = node[part]
         else:
-            raise ValueError(f"--set {key}: {'.'.join(parts[:i])} is not a mapping or list")
+            raise ValueError(f"{'.'.join(parts[:i])} is not a mapping or list")
 
 
 def load_config(path: str | Path, overrides: list[str] | tuple[str, ...] = ()) -> Config:
     """Read, override and validate a config; :class:`ConfigError` lists every problem."""
-    src = str(path)
+    return config_from_dict(read_config_data(path), str(path), overrides)
+
+
+#: the keys of a config file built on another one (:func:`read_config_data`)
+DERIVED_KEYS = ("base", "set")
+
+
+def read_config_data(path: str | Path, _chain: tuple[Path, ...] = ()) -> dict:
+    """The mapping of a config file, with its ``base:`` resolved: the base config's mapping (its
+    own base resolved first) with this file's ``set:`` applied, key by key as ``--set`` would,
+    and ``name`` the file's stem unless ``set:`` gives one. A file without ``base:`` is returned as
+    read. :class:`ConfigError` names the file and the key: a key beside ``base:`` and ``set:``,
+    a base that cannot be read, is a sweep file, is not a valid config by itself or names a file
+    of the chain again, a ``set:`` key the schema does not have.
+
+    ``_chain`` holds the files that named this one as their base."""
+    path = Path(path)
     data = read_yaml(path)
-    return config_from_dict(data, src, overrides)
+    src = str(path)
+    if "grid" in data or "seeds" in data:
+        raise ConfigError([(src, "", "is a sweep file (it has grid: or seeds:); "
+                                     + ("a config's base must be a config" if _chain
+                                        else "run it with python -m experiments.sweep"))])
+    if "base" not in data:
+        return data
+    chain = _chain + (Path(os.path.abspath(path)),)
+    problems = [(src, str(key), f"a config with base: holds only {' and '.join(DERIVED_KEYS)}: (write the "
+                                f"change as a dotted key under set:, e.g. set: {{{key}.KEY: VALUE}})")
+                for key in data if key not in DERIVED_KEYS]
+    set_block = data.get("set")
+    if set_block is None:
+        set_block = {}
+    elif not isinstance(set_block, dict):
+        problems.append((src, "set", f"must be a mapping of dotted key: value, got a {type(set_block).__name__}"))
+        set_block = {}
+    base = data["base"]
+    if not isinstance(base, str) or not base.strip():
+        problems.append((src, "base", f"must be the path of the base config, relative to this file, got {quote(base)}"))
+        raise ConfigError(problems)
+    base_path = Path(os.path.normpath(path.parent / base))
+    if Path(os.path.abspath(base_path)) in chain:
+        shown = " -> ".join(str(p) for p in chain + (Path(os.path.abspath(base_path)),))
+        raise ConfigError(problems + [(src, "base", f"configs name each other as base in a loop: {shown}")])
+    try:
+        base_data = read_config_data(base_path, chain)
+        config_from_dict(base_data, str(base_path))
+    except ConfigError as err:  # the base's own problems, each naming its file and key
+        problems.extend((src, "base", line) for line in err.lines())
+        raise ConfigError(problems) from None
+    if "name" not in set_block:
+        base_data["name"] = path.stem
+    for key, value in set_block.items():
+        if not isinstance(key, str) or not key or any(not part for part in key.split(".")):
+            problems.append((src, f"set.{key}", f"must be a dotted config key such as pd.kp, got {quote(key)}"))
+            continue
+        try:
+            _set_key(base_data, key, value)
+        except ValueError as err:
+            problems.append((src, f"set.{key}", str(err)))
+    if problems:
+        raise ConfigError(problems)
+    return base_data
 
 
 def config_from_dict(data: dict, src: str, overrides: list[str] | tuple[str, ...] = ()) -> Config:

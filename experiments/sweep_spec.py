@@ -46,7 +46,7 @@ from typing import Any, Iterable
 import yaml
 
 from .config import Config
-from .configfile import ConfigError, config_from_dict, read_yaml
+from .configfile import ConfigError, config_from_dict, read_config_data, read_yaml
 from .schema import MISSING, field_hint, quote, to_plain, unknown_key
 
 SWEEP_KEYS = ("name", "base", "grid", "seeds", "set")
@@ -306,8 +306,10 @@ def load_sweep(path: str | Path, _chain: tuple[Path, ...] = ()) -> Sweep:
         base_path = Path(os.path.normpath(path.parent / base))
         try:
             base_data = read_yaml(base_path)
+            if not is_sweep_data(base_data):  # a config, perhaps built on a base of its own
+                base_data = read_config_data(base_path)
         except ConfigError as err:
-            problems.extend((src, "base", f"{b_src}: {msg}") for b_src, _, msg in err.problems)
+            problems.extend((src, "base", line) for line in err.lines())
             base_path = None
         if base_path is not None and is_sweep_data(base_data):
             if Path(os.path.abspath(base_path)) in chain:

@@ -290,3 +290,94 @@ def test_context_from_is_checked_naming_the_key(tmp_path, phase, message):
         load_config(_phased(tmp_path, phase, top=top))
     assert [k for _, k, _ in err.value.problems] == ["phases.1.context_from"], err.value.problems
     assert message in str(err.value)
+
+
+# --- a config built on another: base: and set: ---------------------------------------------------
+
+_BASE_TEXT = ("name: parent\npd: {kp: 2.0e+6, kd: 2.0e+4}\ntrajectory: {amplitude_deg: 15.0}\n"
+              "phases:\n  - {name: pd_only, controller: pd}\n  - {name: train, controller: pd+ff, learning: true, "
+              "trials: 3}\n")
+
+
+def test_a_config_on_a_base_is_the_base_with_set_lines(tmp_path):
+    """The derived file gives what the base with the same --set lines gives, named after its file,
+    through a chain of two; the command line's --set comes after the file's set:."""
+    (tmp_path / "parent.yaml").write_text(_BASE_TEXT)
+    sub = tmp_path / "sub"
+    sub.mkdir()
+    child = sub / "child.yaml"
+    child.write_text("base: ../parent.yaml\nset:\n  pd.kp: 1.5e+6\n  phases.1.trials: 5\n"
+                     "  phases.1.trajectory.frequency_hz: 0.7\n")
+    expect = load_config(tmp_path / "parent.yaml", ["pd.kp=1.5e+6", "phases.1.trials=5",
+                                                    "phases.1.trajectory.frequency_hz=0.7", "name=child"])
+    cfg = load_config(child)
+    assert cfg == expect
+    assert (cfg.name, cfg.pd.kp, cfg.pd.kd, cfg.phases[1].trials) == ("child", 1.5e6, 2.0e4, 5)
+    # a phase block set through the derived file is merged over the top level, as from --set
+    assert cfg.trajectory_of(cfg.phases[1]).amplitude_deg == 15.0
+    assert cfg.trajectory_of(cfg.phases[1]).frequency_hz == 0.7
+    grand = tmp_path / "grand.yaml"
+    grand.write_text("base: sub/child.yaml\nset: {name: g2, pd.kd: 3.0e+4}\n")
+    cfg2 = load_config(grand, ["pd.kp=1.0e+6"])
+    assert (cfg2.name, cfg2.pd.kp, cfg2.pd.kd, cfg2.phases[1].trials) == ("g2", 1.0e6, 3.0e4, 5)
+    # the resolved dump is a plain config again: it loads by itself to the same config
+    assert config_from_dict(read_yaml_text(dump_config(cfg2)), "resolved") == cfg2
+
+
+@pytest.mark.parametrize("text, key, message", [
+    ("base: parent.yaml\npd: {kp: 1.0}\n", "pd", "holds only base and set"),
+    ("base: parent.yaml\nset: {pd.kq: 1.0}\n", "set.pd.kq", "no such key"),
+    ("base: parent.yaml\nset: {phases.7.trials: 1}\n", "set.phases.7.trials", "index 7 is out of range"),
+    ("base: parent.yaml\nset: [pd.kp]\n", "set", "must be a mapping"),
+    ("base: parent.yaml\nset: {pd.kp: -1.0}\n", "pd.kp", ""),
+    ("base: 3\n", "base", "must be the path of the base config"),
+    ("base: nowhere.yaml\n", "base", "nowhere.yaml: file not found"),
+    ("base: sweep.yaml\n", "base", "is a sweep file"),
+    ("base: broken.yaml\n", "base", "broken.yaml: pd.kd: "),
+    ("base: child.yaml\n", "base", "configs name each other as base in a loop"),
+])
+def test_a_bad_base_or_set_names_the_file_and_key(tmp_path, text, key, message):
+    (tmp_path / "parent.yaml").write_text(_BASE_TEXT)
+    (tmp_path / "sweep.yaml").write_text("base: parent.yaml\ngrid: {pd.kp: [1.0e+6]}\nseeds: [0]\n")
+    (tmp_path / "broken.yaml").write_text("name: b\npd: {kd: -5.0}\n")
+    child = tmp_path / "child.yaml"
+    child.write_text(text)
+    with pytest.raises(ConfigError) as err:
+        load_config(child)
+    assert [(src, k) for src, k, _ in err.value.problems] == [(str(child), key)], err.value.problems
+    assert message in err.value.problems[0][2]
+
+
+def test_a_looping_base_exits_2_naming_the_chain_and_runs_nothing(tmp_path, capsys):
+    from experiments import run
+
+    (tmp_path / "a.yaml").write_text("base: b.yaml\n")
+    (tmp_path / "b.yaml").write_text("base: a.yaml\nset: {pd.kp: 1.0e+6}\n")
+    assert run.main([str(tmp_path / "a.yaml"), "--out", str(tmp_path / "runs")]) == 2
+    err = capsys.readouterr().err
+    assert "Traceback" not in err and "name each other as base in a loop" in err and "b.yaml" in err
+    assert not (tmp_path / "runs").exists()
+
+
+def test_a_sweep_on_a_derived_config_runs_what_it_would_on_the_flat_one(tmp_path):
+    from experiments.sweep_spec import load_sweep
+
+    (tmp_path / "parent.yaml").write_text(_BASE_TEXT)
+    (tmp_path / "child.yaml").write_text("base: parent.yaml\nset: {pd.kd: 3.0e+4}\n")
+    (tmp_path / "flat.yaml").write_text(_BASE_TEXT.replace("name: parent", "name: child")
+                                        .replace("kd: 2.0e+4", "kd: 3.0e+4"))
+    runs = {}
+    for base in ("child", "flat"):
+        sweep = tmp_path / f"sweep_{base}.yaml"
+        sweep.write_text(f"base: {base}.yaml\ngrid: {{pd.kp: [1.0e+6, 2.0e+6]}}\nseeds: [0, 1]\n")
+        runs[base] = [(r.name, r.overrides, r.config) for r in load_sweep(sweep).runs]
+    assert runs["child"] == runs["flat"] and len(runs["child"]) == 4
+    assert {cfg.pd.kd for _, _, cfg in runs["child"]} == {3.0e4}
+
+
+def test_the_shipped_derived_configs_hold_only_base_and_set():
+    derived = [p for p in SHIPPED + SCRIPT_CONFIGS if "base" in read_yaml(p)]
+    assert {p.stem for p in derived} >= {"payload_stable_pd", "generalize_mixed_slow_velocity"}
+    for path in derived:
+        assert set(read_yaml(path)) <= {"base", "set"}, path
+        assert load_config(path).name == path.stem

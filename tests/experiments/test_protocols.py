@@ -5,7 +5,6 @@ import math
 
 import numpy as np
 import pytest
-import yaml
 
 from experiments.configfile import load_config
 from experiments.metrics import disturbance_metrics
@@ -384,7 +383,7 @@ def test_protocol_configs_use_the_main_jobs_model(path):
         anneal = to_plain(load_config(REPO / "configs" / "protocols" / "generalize_mixed_anneal.yaml"))
         assert other["feedforward_warmup_ms"] == 5 * cfg.cerebellum.decoding.filter_tau_ms  # the filter settles
         other["feedforward_warmup_ms"], other["name"] = anneal["feedforward_warmup_ms"], anneal["name"]
-        assert other == anneal and yaml.safe_load(path.read_text())["name"] == path.stem
+        assert other == anneal and cfg.name == path.stem
         return
     if path.stem == "generalize_mixed_rich":  # generalize_mixed_warm.yaml with a richer mix, 4,000 GR,
         # three more held-out references, every test repeated, the arm held at its start and the
@@ -404,14 +403,14 @@ def test_protocol_configs_use_the_main_jobs_model(path):
         assert all({**t, "trials": 1} == warm_tests[t["name"]] for t in tests if t["name"] in warm_tests)
         assert len(tests) == len(warm_tests) + 9
         other["phases"], other["name"] = warm["phases"], warm["name"]
-        assert other == warm and yaml.safe_load(path.read_text())["name"] == path.stem
+        assert other == warm and cfg.name == path.stem
         return
     if path.stem == "generalize_mixed_slow_velocity":  # generalize_mixed_rich.yaml with velocity fields
         # dense near zero for both learners: those two keys only
         dense = ["cerebellum.encoding.velocity_field_scale_rad_s=0.3", "adaptive_filter.velocity_field_scale_rad_s=0.3",
                  f"name={path.stem}"]
         assert other == to_plain(load_config(REPO / "configs" / "protocols" / "generalize_mixed_rich.yaml", dense))
-        assert yaml.safe_load(path.read_text())["name"] == path.stem
+        assert cfg.name == path.stem
         return
     for key in ("dt_ms", "trajectory", "plant", "pd", "teaching", "cerebellum", "adaptive_filter", "ilc", "runtime"):
         assert main[key] == other[key], key
@@ -419,8 +418,7 @@ def test_protocol_configs_use_the_main_jobs_model(path):
     # every world a phase changes keeps what it does not write
     for ph in cfg.phases:
         assert cfg.plant_of(ph).muscle == cfg.plant.muscle
-    text = yaml.safe_load(path.read_text())
-    assert text["name"] == path.stem
+    assert cfg.name == path.stem  # the run directory is named after the file
 
 
 def test_trained_span_clip_is_the_trained_sines_peak_angle_and_velocity():
