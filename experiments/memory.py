@@ -14,8 +14,11 @@ hundred MB), and takes the worst case where it cannot know (a series that does n
   kept trial of a phase that runs the cerebellum, and again twice while written;
 - ``cerebellum``: the network's dense connection weights (float32) and neuron state, the
   temporaries of building it, and the saved states (the initial one, one per phase, the last
-  trial's; each holds every weight), with their serialised bytes twice while ``weights.pt`` is
-  written.
+  trial's), each counted as if it held every weight, with their serialised bytes twice while
+  ``weights.pt`` is written. The states share the tensors they have in common
+  (:func:`experiments.recorder.share_equal_tensors`), so this is an upper bound that grows
+  looser with the number of phases: on generalize_mixed_slow_velocity.yaml with 1,600 Purkinje
+  cells (26 phases) it counts 7.2 GB where the run's arrays take about 1.6 GB.
 
 A sweep runs one run per worker: its peak is about ``--workers`` times one run's.
 """

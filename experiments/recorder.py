@@ -16,6 +16,11 @@ state after each phase and after the last finished trial, and writes them throug
 So a run stopped at any moment, even by SIGKILL, resumes from its last finished trial: the plant
 and the PD controller need no saved state (every trial starts from their reset) and the learner's
 ``state_dict`` holds what it learned, its internal state and its random streams.
+
+The saved states share their tensors (:func:`share_equal_tensors`): a large tensor whose values
+a state already kept holds (the fixed connection weights in every state, the learned weights
+after a phase with learning off, the network's copy of ``gr_pk_weights``) is that kept tensor,
+so memory and ``weights.pt`` hold it once. Every entry still reads back with all its values.
 """
 
 from __future__ import annotations
@@ -32,6 +37,32 @@ from .loop import TrialFailed, TrialResult
 from .metrics import TRIAL_METRICS, disturbance_metrics, fundamental_metrics, high_band_rmse, summarize, trial_metrics
 from .protocols import protocol_summary
 from .rundir import INITIAL_KEY, LAST_TRIAL_KEY, RunDir, RunDirError
+
+#: [elements] tensors at least this large are kept once across the saved states (smaller ones are
+#: cheap to keep as they are)
+SHARE_MIN_NUMEL = 1 << 12
+
+
+def share_equal_tensors(state, pool: dict):
+    """``state`` (nested dicts, lists and tuples of tensors and plain values) with every tensor of
+    at least :data:`SHARE_MIN_NUMEL` elements that equals one in ``pool`` (same shape, dtype and
+    values) replaced by that one; the others are added to ``pool``, a dict of (shape, dtype) ->
+    tensors that the caller keeps. Neither is ever written in place afterwards (a learner's
+    ``load_state_dict`` copies from a state), so sharing them changes no value."""
+    if type(state) is dict:
+        return {k: share_equal_tensors(v, pool) for k, v in state.items()}
+    if type(state) in (list, tuple):
+        return type(state)(share_equal_tensors(v, pool) for v in state)
+    if not (hasattr(state, "numel") and hasattr(state, "dtype")) or state.numel() < SHARE_MIN_NUMEL:
+        return state
+    import torch  # only a learner's state holds tensors
+
+    same = pool.setdefault((tuple(state.shape), state.dtype), [])
+    for kept in same:
+        if torch.equal(kept, state):
+            return kept
+    same.append(state)
+    return state
 
 
 class ResumeError(ValueError):
@@ -80,13 +111,14 @@ class Recorder:
         self._t0 = time.perf_counter()
         self._digest = config_digest(cfg)
         self.last_state = None  #: the learner's state after the last finished trial
+        self._kept: dict = {}  #: the tensors of the saved states (:func:`share_equal_tensors`)
 
     # ---------------------------------------------------------------------------- start
     def start(self) -> None:
         """A new run: the initial state and an empty resume point."""
         if self.with_learner:
             self.last_state = self.learner.state_dict()
-            self.weights[INITIAL_KEY] = self.last_state
+            self.weights[INITIAL_KEY] = share_equal_tensors(self.last_state, self._kept)
             self.run.write_weights(self.weights)
         self._write_resume()
 
@@ -122,6 +154,7 @@ class Recorder:
             if trial < finished.get(phase, 0):
                 self.traces[key] = arr
         self.weights.pop(LAST_TRIAL_KEY, None)
+        self.weights = {name: share_equal_tensors(state, self._kept) for name, state in self.weights.items()}
         for key in ("failed_at", "error"):
             self.metrics.pop(key, None)
         self.metrics["status"] = "running"
@@ -178,7 +211,7 @@ class Recorder:
         if new_trace:
             self.run.write_traces(self.traces)
         if end_of_phase and self.with_learner:
-            self.weights[phase.name] = self.last_state
+            self.weights[phase.name] = share_equal_tensors(self.last_state, self._kept)
             self.run.write_weights(self.weights)
         self.position = (phase_index, trial + 1) if not end_of_phase else (phase_index + 1, 0)
         self._write_resume()
@@ -216,7 +249,8 @@ class Recorder:
         if traces:
             self.run.write_traces(traces)
         if self.last_state is not None:
-            self.run.write_weights({**self.weights, LAST_TRIAL_KEY: self.last_state})
+            last = share_equal_tensors(self.last_state, self._kept)
+            self.run.write_weights({**self.weights, LAST_TRIAL_KEY: last})
 
     def finish(self) -> dict:
         """The figures, the final weights, then ``"status": "finished"``; returns the metrics."""

@@ -144,6 +144,40 @@ def test_sigterm_then_resume_gives_the_uninterrupted_metrics(short_cfg, tmp_path
     assert status == 2 and "already finished" in err
 
 
+def test_saved_states_keep_a_tensor_once_and_every_value(short_cfg, tmp_path, capsys):
+    """weights.pt keeps one state per phase; a phase with learning off holds the weights of the
+    phase before it, and those (and the fixed connection weights of every state) are stored once."""
+    import io
+
+    status, _, err = _run([short_cfg, "--out", tmp_path, "--set", "trajectory.duration_s=0.3"], capsys)
+    assert status == 0, err
+    path = _only_run_dir(tmp_path) / "weights.pt"
+    w = torch.load(path, weights_only=True)
+    assert list(w) == ["initial", "pd_baseline", "train", "test_pd_ff", "test_ff"]
+    g = {name: state["gr_pk_weights"] for name, state in w.items()}
+    # the values: learning changed the weights in train only
+    assert not torch.equal(g["initial"], g["train"])
+    for name, before in (("pd_baseline", "initial"), ("test_pd_ff", "train"), ("test_ff", "train")):
+        assert torch.equal(g[name], g[before]), name
+    # stored once: the same storage after loading, and the network's copy of the learned weights too
+    ptr = {name: t.untyped_storage().data_ptr() for name, t in g.items()}
+    assert ptr["test_ff"] == ptr["test_pd_ff"] == ptr["train"] != ptr["initial"] == ptr["pd_baseline"]
+    net = [k for k, v in w["train"]["network"].items() if v.shape == g["train"].shape and torch.equal(v, g["train"])]
+    assert net and w["train"]["network"][net[0]].untyped_storage().data_ptr() == ptr["train"]
+    # against every tensor saved on its own: the file is a fraction of it
+    each = io.BytesIO()
+    torch.save(_cloned(w), each)
+    assert path.stat().st_size < 0.5 * each.getbuffer().nbytes
+
+
+def _cloned(state):
+    if isinstance(state, dict):
+        return {k: _cloned(v) for k, v in state.items()}
+    if isinstance(state, (list, tuple)):
+        return type(state)(_cloned(v) for v in state)
+    return state.clone() if isinstance(state, torch.Tensor) else state
+
+
 def test_sigint_in_process_then_resume_after_a_fault_and_a_kill(short_cfg, tmp_path, capsys, monkeypatch):
     """SIGINT between trials (handled in this process), a resume that dies of a fault, and a last
     resume: the final numbers are those of one uninterrupted run."""
