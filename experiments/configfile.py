@@ -30,6 +30,7 @@ import yaml
 
 from .config import Config
 from .memory import memory_problems
+from .phase import merge_phase_worlds
 from .schema import MISSING, SchemaProblems, build, field_hint, quote, to_plain, unknown_key
 from .trained_span import with_trained_clip
 
@@ -359,47 +360,6 @@ def config_from_dict(data: dict, src: str, overrides: list[str] | tuple[str, ...
     if problems:
         raise ConfigError(problems)
     return cfg
-
-
-#: what a phase may change for itself: partial blocks merged over the top-level ones
-PHASE_WORLD_BLOCKS = ("trajectory", "plant", "disturbance")
-#: what is the same in every phase: the learner's structure and how it runs
-PHASE_FIXED_KEYS = ("feedforward", "feedforward_period_ms", "feedforward_preview_ms", "feedforward_preview_kind",
-                    "feedforward_warmup_ms", "feedforward_clip", "cerebellum", "adaptive_filter", "ilc", "runtime")
-
-
-def _merged(base: Any, over: dict) -> dict:
-    """``over``'s keys over a copy of ``base`` (a mapping or None), mappings merged key by key."""
-    out = copy.deepcopy(base) if isinstance(base, dict) else {}
-    for key, value in over.items():
-        out[key] = _merged(out.get(key), value) if isinstance(value, dict) else value
-    return out
-
-
-def merge_phase_worlds(data: dict) -> list[tuple[str, str]]:
-    """Complete each phase's partial ``trajectory:`` / ``plant:`` / ``disturbance:`` block with the
-    top-level one, and each entry of its ``references:`` list with the phase's reference, in place;
-    problems for keys a phase may not set."""
-    problems = []
-    phases = data.get("phases")
-    if not isinstance(phases, list):
-        return problems
-    for i, phase in enumerate(phases):
-        if not isinstance(phase, dict):
-            continue
-        for key in PHASE_FIXED_KEYS:
-            if key in phase:
-                problems.append((f"phases.{i}.{key}", f"{key!r} is the same in every phase (the learner's structure "
-                                                      f"and how it runs); set it at the top level"))
-                del phase[key]
-        for block in PHASE_WORLD_BLOCKS:
-            if isinstance(phase.get(block), dict):
-                phase[block] = _merged(data.get(block), phase[block])
-        refs = phase.get("references")
-        if isinstance(refs, list):
-            base = phase.get("trajectory", data.get("trajectory"))
-            phase["references"] = [_merged(base, r) if isinstance(r, dict) else r for r in refs]
-    return problems
 
 
 def dump_config(cfg: Config, extra: dict | None = None) -> str:

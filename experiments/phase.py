@@ -2,21 +2,24 @@
 
 A phase is a controller mode, learning on or off, a number of trials, and, when it differs from
 the top level, its own world (reference, plant, disturbance) and context label.
-:class:`experiments.config.Config` checks what lies between a phase and the rest. Importing this
-module does not import torch or BindsNET.
+:class:`experiments.config.Config` checks what lies between a phase and the rest.
+:func:`merge_phase_worlds` completes a config file's partial phase blocks with the top-level
+ones before the schema reads them. Importing this module does not import torch or BindsNET.
 """
 
 from __future__ import annotations
 
+import copy
 import math
 from dataclasses import dataclass
-from typing import Literal
+from typing import Any, Literal
 
 from plant import Disturbance, PlantParams
 from plant.errors import ParameterError
 from plant.trajectory import Trajectory
 
-__all__ = ["Controller", "MAX_LEARNING_RATE_SCALE", "MAX_NAME", "MAX_TRIALS", "Phase"]
+__all__ = ["Controller", "MAX_LEARNING_RATE_SCALE", "MAX_NAME", "MAX_TRIALS", "PHASE_FIXED_KEYS", "PHASE_WORLD_BLOCKS",
+           "Phase", "merge_phase_worlds"]
 
 Controller = Literal["pd", "pd+ff", "ff"]
 MAX_NAME = 100  #: longest experiment or phase name [characters]
@@ -146,3 +149,44 @@ def _default_phases() -> tuple[Phase, ...]:
         Phase("test_pd_ff", "pd+ff", False, 1),
         Phase("test_ff", "ff", False, 1),
     )
+
+
+#: what a phase may change for itself: partial blocks merged over the top-level ones
+PHASE_WORLD_BLOCKS = ("trajectory", "plant", "disturbance")
+#: what is the same in every phase: the learner's structure and how it runs
+PHASE_FIXED_KEYS = ("feedforward", "feedforward_period_ms", "feedforward_preview_ms", "feedforward_preview_kind",
+                    "feedforward_warmup_ms", "feedforward_clip", "cerebellum", "adaptive_filter", "ilc", "runtime")
+
+
+def _merged(base: Any, over: dict) -> dict:
+    """``over``'s keys over a copy of ``base`` (a mapping or None), mappings merged key by key."""
+    out = copy.deepcopy(base) if isinstance(base, dict) else {}
+    for key, value in over.items():
+        out[key] = _merged(out.get(key), value) if isinstance(value, dict) else value
+    return out
+
+
+def merge_phase_worlds(data: dict) -> list[tuple[str, str]]:
+    """Complete each phase's partial ``trajectory:`` / ``plant:`` / ``disturbance:`` block with the
+    top-level one, and each entry of its ``references:`` list with the phase's reference, in place;
+    problems for keys a phase may not set."""
+    problems = []
+    phases = data.get("phases")
+    if not isinstance(phases, list):
+        return problems
+    for i, phase in enumerate(phases):
+        if not isinstance(phase, dict):
+            continue
+        for key in PHASE_FIXED_KEYS:
+            if key in phase:
+                problems.append((f"phases.{i}.{key}", f"{key!r} is the same in every phase (the learner's structure "
+                                                      f"and how it runs); set it at the top level"))
+                del phase[key]
+        for block in PHASE_WORLD_BLOCKS:
+            if isinstance(phase.get(block), dict):
+                phase[block] = _merged(data.get(block), phase[block])
+        refs = phase.get("references")
+        if isinstance(refs, list):
+            base = phase.get("trajectory", data.get("trajectory"))
+            phase["references"] = [_merged(base, r) if isinstance(r, dict) else r for r in refs]
+    return problems
