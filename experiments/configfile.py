@@ -218,13 +218,24 @@ def read_yaml(path: str | Path) -> dict:
     return data
 
 
+def is_dotted_key(key: Any) -> bool:
+    """Whether ``key`` is written as a dotted config key (``pd.kp``, ``phases.1.trials``): a
+    string of non-empty parts. Whether the schema has it is checked apart."""
+    return isinstance(key, str) and bool(key) and all(key.split("."))
+
+
+def is_sweep_data(data: Any) -> bool:
+    """Whether a file's mapping is a sweep file rather than a config (a config has no grid or seeds)."""
+    return isinstance(data, dict) and ("grid" in data or "seeds" in data)
+
+
 def parse_override(text: str) -> tuple[str, Any]:
     """``dotted.key=value`` -> (key, YAML-parsed value); ValueError says what is wrong."""
     if len(text) > MAX_LINE_CHARS:
         raise ValueError(f"--set {quote(text)}: longer than {MAX_LINE_CHARS} characters")
     key, sep, raw = text.partition("=")
     key = key.strip()
-    if not sep or not key or any(not part for part in key.split(".")):
+    if not sep or not is_dotted_key(key):
         raise ValueError(f"--set {text!r}: expected dotted.key=value, e.g. --set pd.kp=2e5")
     try:
         value = parse_yaml(raw) if raw.strip() else None
@@ -289,10 +300,14 @@ def read_config_data(path: str | Path, _chain: tuple[Path, ...] = ()) -> dict:
     of the chain again, a ``set:`` key the schema does not have.
 
     ``_chain`` holds the files that named this one as their base."""
+    return resolve_config_data(read_yaml(path), path, _chain)
+
+
+def resolve_config_data(data: dict, path: str | Path, _chain: tuple[Path, ...] = ()) -> dict:
+    """:func:`read_config_data` on the mapping ``data`` already read from the file ``path``."""
     path = Path(path)
-    data = read_yaml(path)
     src = str(path)
-    if "grid" in data or "seeds" in data:
+    if is_sweep_data(data):
         raise ConfigError([(src, "", "is a sweep file (it has grid: or seeds:); "
                                      + ("a config's base must be a config" if _chain
                                         else "run it with python -m experiments.sweep"))])
@@ -325,7 +340,7 @@ def read_config_data(path: str | Path, _chain: tuple[Path, ...] = ()) -> dict:
     if "name" not in set_block:
         base_data["name"] = path.stem
     for key, value in set_block.items():
-        if not isinstance(key, str) or not key or any(not part for part in key.split(".")):
+        if not is_dotted_key(key):
             problems.append((src, f"set.{key}", f"must be a dotted config key such as pd.kp, got {quote(key)}"))
             continue
         try:

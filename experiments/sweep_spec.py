@@ -46,7 +46,7 @@ from typing import Any, Iterable
 import yaml
 
 from .config import Config
-from .configfile import ConfigError, config_from_dict, read_config_data, read_yaml
+from .configfile import ConfigError, config_from_dict, is_dotted_key, is_sweep_data, read_yaml, resolve_config_data
 from .schema import MISSING, field_hint, quote, to_plain, unknown_key
 
 SWEEP_KEYS = ("name", "base", "grid", "seeds", "set")
@@ -141,7 +141,7 @@ def run_name(values: Iterable[tuple[str, Any]], seed: int) -> str:
 
 
 def _check_key(src: str, where: str, key: Any, problems: list) -> bool:
-    if not isinstance(key, str) or not key or any(not p for p in key.split(".")):
+    if not is_dotted_key(key):
         problems.append((src, where, f"must be a dotted config key such as pd.kp, got {quote(key)}"))
         return False
     if key == "seed" or key == "name":
@@ -267,11 +267,6 @@ def _init_weights_problems(runs: list[SweepRun], src: str, base_src: str) -> lis
     return problems
 
 
-def is_sweep_data(data: Any) -> bool:
-    """Whether a file's mapping is a sweep file rather than a config (a config has no grid or seeds)."""
-    return isinstance(data, dict) and ("grid" in data or "seeds" in data)
-
-
 def _override_key(override: str) -> str:
     return override.split("=", 1)[0]
 
@@ -307,7 +302,7 @@ def load_sweep(path: str | Path, _chain: tuple[Path, ...] = ()) -> Sweep:
         try:
             base_data = read_yaml(base_path)
             if not is_sweep_data(base_data):  # a config, perhaps built on a base of its own
-                base_data = read_config_data(base_path)
+                base_data = resolve_config_data(base_data, base_path)
         except ConfigError as err:
             problems.extend((src, "base", line) for line in err.lines())
             base_path = None
