@@ -34,6 +34,7 @@ from plant import PamArm, PDController
 from .config import Config
 from .feedforward import build_feedforward
 from .loop import TrialFailed, run_trial
+from .memory import fix_mmap_threshold
 from .progress import progress_bar
 from .recorder import Recorder, ResumeError
 from .rundir import RunDir
@@ -79,6 +80,7 @@ def run_experiment(cfg: Config, run_dir: Path, config_path: str, progress: bool 
     :class:`ResumeError` or, if another process is writing ``run_dir``,
     :class:`~experiments.rundir.RunDirBusy`; the run directory is locked while this runs.
     """
+    fix_mmap_threshold()  # what experiments.memory estimates is then what the process holds
     run = RunDir(run_dir)
     with run.locked():
         return _run_locked(cfg, run, config_path, progress, resume, handle_signals)

@@ -14,21 +14,40 @@ hundred MB), and takes the worst case where it cannot know (a series that does n
   kept trial of a phase that runs the cerebellum, and again twice while written;
 - ``cerebellum``: the network's dense connection weights (float32) and neuron state, the
   temporaries of building it, and the saved states (the initial one, one per phase, the last
-  trial's), each counted as if it held every weight, with their serialised bytes twice while
-  ``weights.pt`` is written. The states share the tensors they have in common
-  (:func:`experiments.recorder.share_equal_tensors`), so this is an upper bound that grows
-  looser with the number of phases: on generalize_mixed_slow_velocity.yaml with 1,600 Purkinje
-  cells (26 phases) it counts 7.2 GB where the run's arrays take about 1.6 GB.
+  trial's). The states share the tensors they have in common
+  (:func:`experiments.recorder.share_equal_tensors`): the fixed weights are held once, the learned
+  GR->PK weights once for the initial state and once per phase that learns (a phase with
+  learning off ends where the one before it did), and only the small tensors (neuron state, rule
+  traces) once per phase. Beside those, the learner's state after the last trial, with a new one
+  being taken or its bytes twice while ``resume.pt`` is written (three whole states), and the
+  serialised bytes of ``weights.pt`` twice while it is written (buffer and copy).
 
 A sweep runs one run per worker: its peak is about ``--workers`` times one run's.
+
+The estimate holds for the arrays; what the process's resident memory adds to them depends on the
+allocator. A run frees and takes whole learner states (tens of MB each at 1,600 Purkinje cells)
+every trial, and glibc's malloc, once such a block is freed, raises its mmap threshold to the
+block's size (up to 32 MB), so the next ones come from the heap, which fragments and is not given
+back: the resident memory of a 26-phase run grew by about 50 MB a phase where its arrays grew by
+9 MB. :func:`fix_mmap_threshold`, called by :func:`experiments.experiment.run_experiment`, fixes
+the threshold (mallopt(3): setting it turns the adjustment off), so blocks of 1 MB or more are
+mapped and unmapped whole.
 """
 
 from __future__ import annotations
+
+import ctypes
+import ctypes.util
 
 from .config import Config
 from .loop import TRACE_BYTES_PER_TICK, TRACE_FIELDS
 
 MB = 1 << 20  #: [bytes]
+#: a saved state's tensors of at least this many elements are shared with an equal one
+#: (:func:`experiments.recorder.share_equal_tensors`); smaller ones are kept per state
+SHARE_MIN_NUMEL = 1 << 12
+MMAP_THRESHOLD_BYTES = 1 << 20  #: blocks of at least this are mapped whole (:func:`fix_mmap_threshold`)
+_M_MMAP_THRESHOLD = -3  #: mallopt's parameter number (glibc malloc.h)
 
 
 def memory_parts(cfg: Config) -> dict[str, tuple[int, str, str]]:
@@ -55,13 +74,24 @@ def memory_parts(cfg: Config) -> dict[str, tuple[int, str, str]]:
                else sum(ph.controller != "pd" for ph in cfg.phases))
     parts["rasters"] = ((1 + 3 * kept_ff) * raster_steps * neurons, "recording.raster_window_s",
                         f"{raster_steps} ticks x {neurons} neurons in {kept_ff} kept trial(s)")
-    weights = n_mf * sz.gr + sz.gr * sz.pk + sz.io * sz.pk + n_mf * sz.dcn + sz.pk * sz.dcn
-    live = 4 * weights + 32 * neurons
-    state = live + 4 * sz.gr * sz.pk  # a state_dict: every weight and neuron state, and gr_pk_weights again
+    plastic = 4 * sz.gr * sz.pk  # GR->PK, float32 (a state's gr_pk_weights is the same tensor)
+    fixed = 4 * (n_mf * sz.gr + sz.io * sz.pk + n_mf * sz.dcn + sz.pk * sz.dcn)  # never learned
+    live = plastic + fixed + 32 * neurons
+    dl = cfg.cerebellum.delays
+    line = 8 * (4 * round(dl.mf_delay_ms / cfg.dt_ms) + round(dl.io_delay_ms / cfg.dt_ms) + 2)  # the delay lines
+    matrices = (sz.gr * sz.pk, n_mf * sz.gr, sz.io * sz.pk, n_mf * sz.dcn, sz.pk * sz.dcn)
+    unshared = sum(4 * n for n in matrices if n < SHARE_MIN_NUMEL)  # too small to be shared: kept per state
+    small = 32 * neurons + 8 * (sz.gr + n_mf) + line + unshared  # per state: neurons, traces, delay lines
+    whole = 2 * plastic + fixed + small  # a state as taken: its gr_pk_weights not yet shared with the network's
     build = 12 * sz.gr * sz.pk + 6 * n_mf * sz.gr  # the initial weights' draw, the MF->GR map
     n_phases = len(cfg.phases)
-    parts["cerebellum"] = (live + build + (3 * n_phases + 4) * state, "cerebellum.sizes",
-                           f"{weights} synapses (mf {n_mf}, gr {sz.gr}, pk {sz.pk}) and {n_phases + 2} saved states")
+    learned = 1 + sum(ph.learning for ph in cfg.phases)  # distinct GR->PK tensors: the initial, one a learning phase
+    saved = learned * plastic + fixed + (n_phases + 2) * small  # weights.pt's states, the last trial's included
+    # held: the saved states, the last trial's state beside a new one or serialised (resume.pt);
+    # weights.pt's bytes twice while written
+    parts["cerebellum"] = (live + build + saved + 3 * whole + 2 * saved, "cerebellum.sizes",
+                           f"{plastic // 4 + fixed // 4} synapses (mf {n_mf}, gr {sz.gr}, pk {sz.pk}) and "
+                           f"{n_phases + 2} saved states, {learned} of them with their own GR->PK weights")
     return parts
 
 
@@ -97,3 +127,18 @@ def memory_problems(cfg: Config) -> list[tuple[str, str]]:
     return [(key, f"the run would need about {_size(total)} of memory ({breakdown}; estimated before anything "
                   f"is allocated), more than recording.max_memory_mb = {limit:g} MB; the largest part is the "
                   f"{name}, {what}: make it smaller, or raise recording.max_memory_mb")]
+
+
+def fix_mmap_threshold(threshold: int = MMAP_THRESHOLD_BYTES) -> bool:
+    """Fix glibc malloc's mmap threshold at ``threshold`` bytes for this process (the module
+    docstring says why); True if set, False where there is no glibc ``mallopt`` (macOS, musl:
+    nothing changes). The values a run computes do not depend on it."""
+    try:
+        libc = ctypes.CDLL(ctypes.util.find_library("c") or None)
+        mallopt = libc.mallopt
+        gnu_libc = libc.gnu_get_libc_version  # musl has a mallopt that ignores its arguments
+    except (OSError, AttributeError):
+        return False
+    del gnu_libc
+    mallopt.argtypes = [ctypes.c_int, ctypes.c_int]
+    return mallopt(_M_MMAP_THRESHOLD, int(threshold)) == 1

@@ -34,13 +34,10 @@ import numpy as np
 from .config import Config
 from .configfile import dump_config
 from .loop import TrialFailed, TrialResult
+from .memory import SHARE_MIN_NUMEL
 from .metrics import TRIAL_METRICS, disturbance_metrics, fundamental_metrics, high_band_rmse, summarize, trial_metrics
 from .protocols import protocol_summary
 from .rundir import INITIAL_KEY, LAST_TRIAL_KEY, RunDir, RunDirError
-
-#: [elements] tensors at least this large are kept once across the saved states (smaller ones are
-#: cheap to keep as they are)
-SHARE_MIN_NUMEL = 1 << 12
 
 
 def share_equal_tensors(state, pool: dict):

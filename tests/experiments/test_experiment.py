@@ -3,9 +3,11 @@
 Configs are shortened (0.3-0.5 s trials, 1-3 trials per phase).
 """
 
+import copy
 import json
 import math
 import os
+import platform
 import signal
 import subprocess
 import sys
@@ -168,6 +170,40 @@ def test_saved_states_keep_a_tensor_once_and_every_value(short_cfg, tmp_path, ca
     each = io.BytesIO()
     torch.save(_cloned(w), each)
     assert path.stat().st_size < 0.5 * each.getbuffer().nbytes
+
+
+def test_the_memory_estimate_holds_the_saved_states_and_a_learned_tensor_per_learning_phase(short_cfg, tmp_path,
+                                                                                            capsys):
+    """experiments.memory against what a run wrote: its estimate of the learner's part covers the
+    saved states held and serialised twice while written, and the learner's state after the last
+    trial beside a new one; a phase with learning off adds less than one GR->PK tensor to it, a
+    phase that learns at least one."""
+    import yaml
+
+    from experiments.configfile import config_from_dict, load_config
+    from experiments.memory import fix_mmap_threshold, memory_parts
+    from helpers.runs import SHORT
+
+    # ten grid copies: a GR->PK tensor (640 kB) larger than three states' neurons and traces
+    sets = ["cerebellum.sizes.gr=1000"]
+    status, _, err = _run([short_cfg, "--out", tmp_path, *(x for s in sets for x in ("--set", s))], capsys)
+    assert status == 0, err
+    run_dir = _only_run_dir(tmp_path)
+    saved, resume = ((run_dir / name).stat().st_size for name in ("weights.pt", "resume.pt"))
+    estimate = memory_parts(load_config(short_cfg, sets))["cerebellum"][0]
+    assert estimate >= 3 * saved + 2 * resume
+
+    data = yaml.safe_load(SHORT)
+    sz = load_config(short_cfg, sets).cerebellum.sizes
+    learned = 4 * sz.gr * sz.pk  # one float32 GR->PK tensor
+    for learning, bound in ((False, lambda more: more - estimate < 20 * learned),
+                            (True, lambda more: more - estimate >= 20 * learned)):
+        more = copy.deepcopy(data)
+        more["phases"] += [{"name": f"extra_{i}", "controller": "pd+ff", "learning": learning, "trials": 1}
+                           for i in range(20)]
+        assert bound(memory_parts(config_from_dict(more, "more.yaml", sets))["cerebellum"][0]), learning
+    # the allocator setting run_experiment makes: taken where there is glibc, skipped elsewhere
+    assert fix_mmap_threshold() == (platform.libc_ver()[0] == "glibc")
 
 
 def _cloned(state):

@@ -359,10 +359,12 @@ def test_6_every_float_field_is_finite_unless_it_says_otherwise():
 def test_6_memory_is_estimated_and_the_limit_can_be_raised():
     from experiments.memory import memory_parts
 
-    with pytest.raises(ConfigError) as err:
-        load_config(FF_PD, ["recording.max_memory_mb=5"])
-    (problem,) = err.value.problems
-    assert problem[1] == "cerebellum.sizes" and "raise recording.max_memory_mb" in problem[2]
+    # the largest part's key is named: the main job's rasters (6 MB), its network without them
+    for sets, key in (([], "recording.raster_window_s"), (["recording.raster_window_s=0"], "cerebellum.sizes")):
+        with pytest.raises(ConfigError) as err:
+            load_config(FF_PD, ["recording.max_memory_mb=2", *sets])
+        (problem,) = err.value.problems
+        assert problem[1] == key and "raise recording.max_memory_mb" in problem[2]
     assert load_config(FF_PD, ["recording.max_memory_mb=20"]).recording.max_memory_mb == 20
     cfg = load_config(FF_PD, ["recording.trace_all_trials=true", "recording.max_memory_mb=.inf"])
     series = memory_parts(cfg)["series"]
