@@ -412,6 +412,13 @@ def test_protocol_configs_use_the_main_jobs_model(path):
         assert other == to_plain(load_config(REPO / "configs" / "protocols" / "generalize_mixed_rich.yaml", dense))
         assert cfg.name == path.stem
         return
+    if path.stem == "generalize_mixed_slow_velocity_pk1600":  # generalize_mixed_slow_velocity.yaml with twice
+        # the Purkinje, olive and DCN cells: those three sizes only
+        slow = REPO / "configs" / "protocols" / "generalize_mixed_slow_velocity.yaml"
+        more = [f"cerebellum.sizes.{k}=1600" for k in ("pk", "io", "dcn")] + [f"name={path.stem}"]
+        assert cfg.cerebellum.sizes.pk == 2 * load_config(slow).cerebellum.sizes.pk
+        assert other == to_plain(load_config(slow, more)) and cfg.name == path.stem
+        return
     for key in ("dt_ms", "trajectory", "plant", "pd", "teaching", "cerebellum", "adaptive_filter", "ilc", "runtime"):
         assert main[key] == other[key], key
     assert cfg.protocol.kind != "none"
