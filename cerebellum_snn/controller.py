@@ -375,7 +375,11 @@ class CerebellarController:
         """Per-trial hook of the experiment loop: nothing to prepare (the controller learns online)."""
 
     def end_trial(self) -> None:
-        """Per-trial hook of the experiment loop: nothing to do (the weights change every step)."""
+        """Per-trial hook of the experiment loop. The weights change every step; with
+        ``learning.trial_end: rest`` and learning on, the LTD the trial's last GR spikes still
+        owe at the olive's baseline rate is applied here (:meth:`CerebellarSTDP.rest`)."""
+        if self.learning and self.params.learning.trial_end == "rest":
+            self.parts.rule.rest(self.params.encoding.io_baseline_rate_hz * self.dt_ms / 1000.0)
 
     def weights(self) -> dict[str, torch.Tensor]:
         """What was learned: ``{"gr_pk_weights": GR x PK tensor [mV]}`` (a copy)."""

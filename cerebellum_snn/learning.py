@@ -34,6 +34,7 @@ LTP and LTD of the same step are summed before the clamp, so their order does no
 
 from __future__ import annotations
 
+import math
 from typing import Optional, Sequence, Union
 
 import torch
@@ -176,6 +177,31 @@ class CerebellarSTDP(LearningRule):
         """Forget the GR spike history (both traces to zero)."""
         if self.traces is not None:
             self.traces.zero_()
+
+    def rest(self, io_spikes_per_step: float) -> None:
+        """Apply the LTD the GR spikes so far still owe if every IO cell fires with probability
+        ``p = io_spikes_per_step`` each step from now on (its baseline rate: zero error), in
+        expectation, until the traces have decayed; then clamp and restart the traces.
+
+        After ``m`` more steps the traces are ``a q1^m`` and ``b q4^m`` (``q1 = exp(-dt/tau)``,
+        ``q4 = exp(-4 dt/tau)``), so the expected LTD on every synapse from GR i is
+        ``nu1 p sum_{m>=1} (a_i q1^m - b_i q4^m) = nu1 p (a_i q1 / (1 - q1) - b_i q4 / (1 - q4))``:
+        for one spike, ``nu1 p 0.75 tau / dt`` to first order in ``dt / tau``, the LTP ``nu0`` it
+        got at the drift balance ``nu0 = 0.75 tau nu1 r_IO0``. The same for every Purkinje cell."""
+        if self.traces is None or not self.nu1:
+            self.reset_state_variables()
+            return
+        dt = float(self.connection.dt)
+        q1, q4 = math.exp(-dt / self.tau_kernel), math.exp(-4.0 * dt / self.tau_kernel)
+        a, b = self.traces[0].double().sum(0), self.traces[1].double().sum(0)  # [n_gr], batch summed
+        owed = self.nu1 * float(io_spikes_per_step) * (a * (q1 / (1.0 - q1)) - b * (q4 / (1.0 - q4)))
+        w = self.connection.w
+        w.sub_(owed.to(w.dtype).unsqueeze(1))
+        if self._bounds is not None:
+            w.clamp_(*self._bounds)
+        else:
+            super().update()
+        self.reset_state_variables()
 
     def ensure_state(self) -> None:
         """Allocate the traces for the source's batch size and precompute the decays for the

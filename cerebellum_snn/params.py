@@ -220,9 +220,18 @@ class LearningParams:
     #: a larger one is rejected, since its weights would drift to a bound at zero error);
     #: ``.inf`` switches the check off (the field's metadata lets a config loader accept it)
     drift_tolerance: float = field(default=0.02, metadata={"allow_infinite": True})
+    #: what a learning trial's end does with the LTD its last GR spikes still owe (each spike's
+    #: kernel reaches about 4 tau after it): ``"drop"``, nothing, the traces restart with the
+    #: next trial, so the spikes of a trial's last second or so keep their LTP and miss part of
+    #: their LTD; ``"rest"``, :meth:`CerebellarSTDP.rest`, the LTD an olive at its baseline rate
+    #: (zero error, the arm at rest after the trial) would apply, in expectation, until the
+    #: traces have decayed, so that at zero error the weights do not drift between trials either
+    trial_end: typing.Literal["drop", "rest"] = "drop"
 
     def __post_init__(self) -> None:
         problems: Problems = []
+        if self.trial_end not in ("drop", "rest"):
+            problems.append(("trial_end", f"must be 'drop' or 'rest', got {self.trial_end!r}"))
         _check_non_negative(problems, self, ("nu0", "nu1", "w_init_jitter"), "")
         _check_positive(problems, self, ("tau_kernel_ms",), "ms")
         _check_non_negative(problems, self, ("w_init",), "mV")

@@ -3,6 +3,7 @@
 import dataclasses
 import hashlib
 import io as iolib
+import math
 
 import numpy as np
 import pytest
@@ -441,3 +442,39 @@ def test_a_warm_up_starts_the_trial_at_the_held_states_operating_point():
     settled = np.array(settled[500:]).mean(axis=0)
     assert settled.min() > 20.0  # the DCN fire tonically
     np.testing.assert_allclose(warm, settled, rtol=0.15)
+
+
+@pytest.mark.parametrize("trial_end", ["drop", "rest"])
+def test_trial_end_at_zero_error_against_the_ltd_the_olive_owes(trial_end):
+    """Ten 1 s trials at zero teaching error (both olive halves at the 5 Hz baseline), the rule's
+    traces restarted with every trial as the experiment loop does. From the GR spikes alone, by
+    hand: each spike gets nu0 and, in expectation, nu1 p0 K(-m dt / tau) from the olive m steps
+    later, while the trial lasts (``drop``) or for ever (``rest``). So ``drop`` drifts up by about
+    1.25 tau / T of the LTP (the part of each kernel past the trial's end), and ``rest`` not at all
+    (the drift balance nu0 = 0.75 tau nu1 r_IO0)."""
+    base = CerebellumParams()
+    p = dataclasses.replace(base, learning=dataclasses.replace(base.learning, trial_end=trial_end))
+    ctrl = CerebellarController(p, dt_ms=1.0, seed=4)
+    lp, steps, p0 = p.learning, 1000, p.encoding.io_baseline_rate_hz / 1000.0
+    owed_kernel = np.array([math.exp(-m / lp.tau_kernel_ms) - math.exp(-4 * m / lp.tau_kernel_ms)
+                            for m in range(1, 20 * int(lp.tau_kernel_ms))])  # K(-m dt / tau), dt = 1 ms
+    tail = np.cumsum(owed_kernel)  # tail[M - 1]: the kernel summed over the M steps after a spike
+    w0 = ctrl.gr_pk_weights.double().mean(1).clone()
+    expected = np.zeros(p.sizes.gr)
+    ltp = 0.0
+    for trial in range(10):
+        ctrl.reset()
+        spikes, _ = run(ctrl, steps, 0.0)
+        ctrl.end_trial()
+        n_gr, n_k = np.nonzero(spikes["gr"].T)  # GR cell and step of every spike
+        left = steps - 1 - n_k  # olive steps after each spike within the trial
+        owed = np.where(left > 0, tail[np.maximum(left, 1) - 1], 0.0) if trial_end == "drop" else tail[-1]
+        np.add.at(expected, n_gr, lp.nu0 - lp.nu1 * p0 * owed)
+        ltp += lp.nu0 * n_gr.size / p.sizes.gr
+    drift = (ctrl.gr_pk_weights.double().mean(1) - w0).numpy()  # per GR row, mean over every Purkinje cell
+    assert ltp > 0.3  # the granule cells fired: 0.43 mV of LTP per synapse on average here
+    assert drift.mean() == pytest.approx(expected.mean(), abs=0.03 * ltp)
+    if trial_end == "drop":
+        assert expected.mean() > 0.15 * ltp  # 1.25 tau / T = 0.27 of a uniform rate's LTP is not undone
+    else:
+        assert abs(expected.mean()) < 0.01 * ltp

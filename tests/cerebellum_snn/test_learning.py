@@ -201,3 +201,31 @@ def test_traces_reset():
     conn.update_rule.reset_state_variables()
     step(net, torch.tensor([False]), torch.tensor([True]))
     assert conn.w.item() == 1.0  # history forgotten: no LTD
+
+
+@pytest.mark.parametrize("dt", [1.0, 0.5])
+def test_rest_owes_each_spike_the_baseline_olive_s_ltd_summed_from_the_equations(dt):
+    """rest(p) after GR spikes: every synapse of a spiking GR row loses, in expectation over an
+    olive firing with probability p a step from then on, nu1 p sum_{m>=1} K(-(m + lag) dt / tau)
+    per spike (lag: steps since the spike), summed here term by term from Eq. 3; then the traces
+    are empty. At the drift balance nu0 = 0.75 tau nu1 (p / dt), one spike's LTP and its owed LTD
+    cancel to O(dt / tau)."""
+    tau, nu1, p = 216.0, 0.02, 0.005 * dt  # p: 5 Hz
+    nu0 = 0.75 * tau * nu1 * p / dt
+    w0 = torch.full((3, 2), 1.0)
+    net, conn = make_net(3, 2, dt, (nu0, nu1), tau, w0)
+    pattern = [(0, 0), (0, 7), (1, 3)]  # (GR cell, step): GR 0 twice, GR 1 once, GR 2 never
+    steps = 10
+    for n in range(steps):
+        gr = torch.tensor([any(c == i and s == n for c, s in pattern) for i in range(3)])
+        step(net, gr, torch.zeros(2, dtype=torch.bool))
+    conn.update_rule.rest(p)
+    expected = np.ones(3)
+    for cell, s in pattern:
+        lag = steps - 1 - s
+        owed = sum(K(-(m + lag) * dt / tau) for m in range(1, int(40 * tau / dt)))
+        expected[cell] += nu0 - nu1 * p * owed
+    np.testing.assert_allclose(conn.w.numpy(), np.repeat(expected[:, None], 2, axis=1), rtol=0, atol=2e-6)
+    assert (conn.update_rule.traces == 0).all()
+    full = sum(K(-m * dt / tau) for m in range(1, int(40 * tau / dt)))  # a spike's whole kernel, step by step
+    assert abs(nu0 - nu1 * p * full) < 0.01 * nu0  # its LTP and its LTD at the baseline: even to O(dt / tau)
