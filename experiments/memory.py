@@ -135,10 +135,11 @@ def fix_mmap_threshold(threshold: int = MMAP_THRESHOLD_BYTES) -> bool:
     nothing changes). The values a run computes do not depend on it."""
     try:
         libc = ctypes.CDLL(ctypes.util.find_library("c") or None)
-        mallopt = libc.mallopt
-        gnu_libc = libc.gnu_get_libc_version  # musl has a mallopt that ignores its arguments
-    except (OSError, AttributeError):
+    except OSError:
         return False
-    del gnu_libc
+    # musl has a mallopt that ignores its arguments: glibc is told by its version call
+    if not (hasattr(libc, "mallopt") and hasattr(libc, "gnu_get_libc_version")):
+        return False
+    mallopt = libc.mallopt
     mallopt.argtypes = [ctypes.c_int, ctypes.c_int]
     return mallopt(_M_MMAP_THRESHOLD, int(threshold)) == 1
