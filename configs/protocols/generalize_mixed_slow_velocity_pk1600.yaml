@@ -5,7 +5,7 @@
 # average it down (docs/protocols.md, "What the dense code leaves on the slowest references").
 # Measured (seeds 0-4, the eighteen held-out references of the three sweeps below, run with the
 # same sizes as --set lines): the SNN alone at 0.587-0.884 of PD on the means of sixteen, against
-# 0.636-0.931 with 800 cells, and 10 of 90 seed values over 1.0, against 14; the two references
+# 0.619-0.931 with 800 cells, and 10 of 90 seed values over 1.0, against 14; the two references
 # with a 0.17-0.18 Hz line, below the slowest trained one, stay over 1.0 (1.137 and 1.055). PD + SNN
 # at or below 0.189 of PD on all eighteen. It costs twice the run time (about 500 s against 270 s
 # on the 2-core python machine), which is why it is not the base config.

@@ -5,7 +5,7 @@
 # of 20 at 0.25). Each is a reading of the seed spread there: the climbing-fibre noise that the
 # learning freezes into the weights, which more cells average and a lower rate shrinks.
 # Measured here (docs/protocols.md, "What the dense code leaves on the slowest references"):
-# pk 1,600 on seeds 0-4, pk 3,200 on seeds 0-2 (964-1,127 s a run, two at once), the anneal on
+# pk 1,600 and 3,200 on seeds 0-4 (3,200: 584-1,127 s a run, two at once), the anneal on
 # seeds 1 and 2. Then
 #   python -m experiments.protocol_report runs/protocol_generalize_mixed_slow_velocity_fresh_levers \
 #     --by cerebellum.sizes.pk,phases.1.trials --wide --markdown
