@@ -197,11 +197,16 @@ class CerebellarSTDP(LearningRule):
         owed = self.nu1 * float(io_spikes_per_step) * (a * (q1 / (1.0 - q1)) - b * (q4 / (1.0 - q4)))
         w = self.connection.w
         w.sub_(owed.to(w.dtype).unsqueeze(1))
+        self._clamp()
+        self.reset_state_variables()
+
+    def _clamp(self) -> None:
+        """Clamp the weights to [wmin, wmax]: one ``clamp_`` for scalar bounds, else BindsNET's
+        ``LearningRule.update`` (no weight decay here: rejected in __init__, so only the clamp)."""
         if self._bounds is not None:
-            w.clamp_(*self._bounds)
+            self.connection.w.clamp_(*self._bounds)
         else:
             super().update()
-        self.reset_state_variables()
 
     def ensure_state(self) -> None:
         """Allocate the traces for the source's batch size and precompute the decays for the
@@ -239,8 +244,4 @@ class CerebellarSTDP(LearningRule):
                 changed = True
                 w.add_(gr_f.sum(0).unsqueeze(1), alpha=self.nu0)
         if changed:
-            # LearningRule.update: no weight decay here (rejected in __init__), so only the clamp
-            if self._bounds is not None:
-                w.clamp_(*self._bounds)
-            else:
-                super().update()
+            self._clamp()

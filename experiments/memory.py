@@ -36,9 +36,6 @@ mapped and unmapped whole.
 
 from __future__ import annotations
 
-import ctypes
-import ctypes.util
-
 from .config import Config
 from .loop import TRACE_BYTES_PER_TICK, TRACE_FIELDS
 
@@ -74,12 +71,13 @@ def memory_parts(cfg: Config) -> dict[str, tuple[int, str, str]]:
                else sum(ph.controller != "pd" for ph in cfg.phases))
     parts["rasters"] = ((1 + 3 * kept_ff) * raster_steps * neurons, "recording.raster_window_s",
                         f"{raster_steps} ticks x {neurons} neurons in {kept_ff} kept trial(s)")
-    plastic = 4 * sz.gr * sz.pk  # GR->PK, float32 (a state's gr_pk_weights is the same tensor)
-    fixed = 4 * (n_mf * sz.gr + sz.io * sz.pk + n_mf * sz.dcn + sz.pk * sz.dcn)  # never learned
+    # the dense float32 matrices: GR->PK (learned; a state's gr_pk_weights is the same tensor), then
+    # MF->GR, IO->PK, MF->DCN, PK->DCN (never learned)
+    matrices = (sz.gr * sz.pk, n_mf * sz.gr, sz.io * sz.pk, n_mf * sz.dcn, sz.pk * sz.dcn)
+    plastic, fixed = 4 * matrices[0], 4 * sum(matrices[1:])
     live = plastic + fixed + 32 * neurons
     dl = cfg.cerebellum.delays
     line = 8 * (4 * round(dl.mf_delay_ms / cfg.dt_ms) + round(dl.io_delay_ms / cfg.dt_ms) + 2)  # the delay lines
-    matrices = (sz.gr * sz.pk, n_mf * sz.gr, sz.io * sz.pk, n_mf * sz.dcn, sz.pk * sz.dcn)
     unshared = sum(4 * n for n in matrices if n < SHARE_MIN_NUMEL)  # too small to be shared: kept per state
     small = 32 * neurons + 8 * (sz.gr + n_mf) + line + unshared  # per state: neurons, traces, delay lines
     whole = 2 * plastic + fixed + small  # a state as taken: its gr_pk_weights not yet shared with the network's
@@ -87,9 +85,9 @@ def memory_parts(cfg: Config) -> dict[str, tuple[int, str, str]]:
     n_phases = len(cfg.phases)
     learned = 1 + sum(ph.learning for ph in cfg.phases)  # distinct GR->PK tensors: the initial, one a learning phase
     saved = learned * plastic + fixed + (n_phases + 2) * small  # weights.pt's states, the last trial's included
-    # held: the saved states, the last trial's state beside a new one or serialised (resume.pt);
-    # weights.pt's bytes twice while written
-    parts["cerebellum"] = (live + build + saved + 3 * whole + 2 * saved, "cerebellum.sizes",
+    # held: the saved states and weights.pt's bytes twice while written (3 x saved), the last
+    # trial's state beside a new one or serialised for resume.pt (3 x whole)
+    parts["cerebellum"] = (live + build + 3 * saved + 3 * whole, "cerebellum.sizes",
                            f"{plastic // 4 + fixed // 4} synapses (mf {n_mf}, gr {sz.gr}, pk {sz.pk}) and "
                            f"{n_phases + 2} saved states, {learned} of them with their own GR->PK weights")
     return parts
@@ -133,6 +131,9 @@ def fix_mmap_threshold(threshold: int = MMAP_THRESHOLD_BYTES) -> bool:
     """Fix glibc malloc's mmap threshold at ``threshold`` bytes for this process (the module
     docstring says why); True if set, False where there is no glibc ``mallopt`` (macOS, musl:
     nothing changes). The values a run computes do not depend on it."""
+    import ctypes  # only a run sets it; config validation does not need ctypes
+    import ctypes.util
+
     try:
         libc = ctypes.CDLL(ctypes.util.find_library("c") or None)
     except OSError:
