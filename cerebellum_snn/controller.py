@@ -98,8 +98,8 @@ class CerebellarController:
     process-wide) unless that is 0: the network's tensors are far too small to gain from threads.
 
     As a feed-forward learner of the experiment loop (DESIGN.md) it also has the per-trial hooks
-    :meth:`start_trial` and :meth:`end_trial` (nothing to do for an online learner) and
-    :meth:`weights` (what was learned).
+    :meth:`start_trial` (nothing to do for an online learner), :meth:`end_trial` (the owed LTD
+    with ``learning.trial_end: rest``, else nothing) and :meth:`weights` (what was learned).
 
     Attributes
     ----------
@@ -379,7 +379,7 @@ class CerebellarController:
         ``learning.trial_end: rest`` and learning on, the LTD the trial's last GR spikes still
         owe at the olive's baseline rate is applied here (:meth:`CerebellarSTDP.rest`)."""
         if self.learning and self.params.learning.trial_end == "rest":
-            self.parts.rule.rest(self.params.encoding.io_baseline_rate_hz * self.dt_ms / 1000.0)
+            self.parts.rule.rest(self.io_encoder.rates_per_step()[0])  # the olive's baseline per step
 
     def weights(self) -> dict[str, torch.Tensor]:
         """What was learned: ``{"gr_pk_weights": GR x PK tensor [mV]}`` (a copy)."""
