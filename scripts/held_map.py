@@ -19,7 +19,9 @@ for the SNN their ratio says how much of the command on that reference is its ma
 its dynamics. ``--grid`` also prints the held map on a grid of angles and velocities, with the
 slope ``du/dq`` of each velocity's row (a stiffness, kPa/deg).
 
-ILC has no map of the state (its command is stored tick by tick): refused.
+ILC has no map of the state (its command is stored tick by tick): refused. Bad input (not a run
+directory, no saved weights, a phase that is not a test phase or has no recorded trial) exits 2
+with a message naming it.
 """
 
 from __future__ import annotations
@@ -39,6 +41,10 @@ EVERY_MS = 50.0  #: spacing of the held states along a reference [ms]
 SKIP_S = 0.5  #: the start of each trial left out [s]
 GRID_ANGLES_DEG = np.arange(-10.0, 10.1, 2.5)
 GRID_VELOCITIES_RAD_S = (-0.8, -0.4, -0.2, -0.1, -0.05, 0.05, 0.1, 0.2, 0.4, 0.8)
+
+
+class HeldMapError(ValueError):
+    """Input this script cannot use; the message names what and where."""
 
 
 def held_command_kpa(learner, state: tuple[float, float], warm_steps: int, average_steps: int) -> float:
@@ -99,15 +105,15 @@ def load_learner(run: RunDir, weights_phase: str | None):
 
     cfg = run.load_config()
     if cfg.feedforward == "ilc":
-        raise SystemExit(f"{run.path}: ILC stores its command tick by tick and has no map of the state to hold")
+        raise HeldMapError(f"{run.path}: ILC stores its command tick by tick and has no map of the state to hold")
     saved = run.read_weights()
     if weights_phase is None:
         learned = [ph.name for ph in cfg.phases if ph.learning and ph.name in saved]
         if not learned:
-            raise SystemExit(f"{run.file(RunDir.WEIGHTS)}: no weights saved at the end of a learning phase")
+            raise HeldMapError(f"{run.file(RunDir.WEIGHTS)}: no weights saved at the end of a learning phase")
         weights_phase = learned[-1]
     if weights_phase not in saved:
-        raise SystemExit(f"{run.file(RunDir.WEIGHTS)}: no weights for phase {weights_phase!r}")
+        raise HeldMapError(f"{run.file(RunDir.WEIGHTS)}: no weights for phase {weights_phase!r}")
     learner = build_feedforward(cfg, load_init=False)
     learner.load_state_dict(saved[weights_phase])
     learner.learning = False
@@ -121,7 +127,7 @@ def path_comparison(run: RunDir, cfg, learner, phase_name: str) -> dict:
 
     phase = next((ph for ph in cfg.phases if ph.name == phase_name), None)
     if phase is None or phase.learning or phase.controller not in ("ff", "pd+ff"):
-        raise SystemExit(f"{run.path}: {phase_name!r} is not a test phase that runs the learner")
+        raise HeldMapError(f"{run.path}: {phase_name!r} is not a test phase that runs the learner")
     ref = cfg.references_of(phase)[0]
     steps = round(ref.duration_s / cfg.dt_s)
     qs, vs = learner_reference(cfg, ref, steps)
@@ -129,7 +135,7 @@ def path_comparison(run: RunDir, cfg, learner, phase_name: str) -> dict:
     trials = sorted({RunDir.trace_position(k)[1] for k in traces if k.startswith(phase_name + "/")})
     series = RunDir.trial_series(traces, phase_name, trials[-1]) if trials else None
     if series is None:
-        raise SystemExit(f"{run.file(RunDir.TRACE)}: no recorded trial of {phase_name!r}")
+        raise HeldMapError(f"{run.file(RunDir.TRACE)}: no recorded trial of {phase_name!r}")
     recorded = np.asarray(series["u_ff_kpa"], dtype=np.float64)
     every = max(1, round(EVERY_MS / cfg.dt_ms))
     idx = np.arange(round(SKIP_S / cfg.dt_s), steps, every)
@@ -160,8 +166,25 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--grid", action="store_true", help="also print the held map on an angle x velocity grid")
     args = ap.parse_intermixed_args(argv)
     run = RunDir(args.run_dir)
+    if not (run.has_traces() and run.has_config() and run.has_weights()):
+        print(f"error: {args.run_dir} is not a run directory with config.yaml, trace.npz and weights.pt",
+              file=sys.stderr)
+        return 2
+    try:
+        return _report(run, args)
+    except HeldMapError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+
+
+def _report(run: RunDir, args) -> int:
     cfg, learner, weights_phase = load_learner(run, args.weights)
     names = args.phases or [ph.name for ph in cfg.phases if ph.controller == "ff" and not ph.learning]
+    tests = {ph.name for ph in cfg.phases if not ph.learning and ph.controller in ("ff", "pd+ff")}
+    unknown = [n for n in names if n not in tests]
+    if unknown:
+        raise HeldMapError(f"{run.path}: not a test phase that runs the learner: {', '.join(unknown)} "
+                           f"(test phases: {', '.join(sorted(tests)) or 'none'})")
     print(f"{args.run_dir} ({cfg.feedforward}, weights at the end of {weights_phase!r}); held {WARM_MS:g} ms, "
           f"averaged {AVERAGE_MS:g} ms, every {EVERY_MS:g} ms after {SKIP_S:g} s")
     for name in names:

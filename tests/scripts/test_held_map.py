@@ -90,5 +90,10 @@ def test_ilc_is_refused(tmp_path):
 
     cfg = load_config(Path(__file__).resolve().parents[2] / "configs" / "ff_pd.yaml", ["feedforward=ilc"])
     (tmp_path / RunDir.CONFIG).write_text(dump_config(cfg))
-    with pytest.raises(SystemExit, match="ILC"):
+    with pytest.raises(held_map.HeldMapError, match="ILC"):
         held_map.load_learner(RunDir(tmp_path), None)
+
+
+def test_not_a_run_directory_exits_2(tmp_path, capsys):
+    assert held_map.main([str(tmp_path)]) == 2
+    assert str(tmp_path) in capsys.readouterr().err
