@@ -76,12 +76,18 @@ def lines_fit(time_s: np.ndarray, u: np.ndarray, lines_hz) -> tuple[list[tuple[f
 
 
 def reference_lines_hz(ref) -> list[float]:
-    """The lines of a periodic reference (a sine's frequency, a sum's), or [] for the others."""
-    if ref.kind == "sine":
-        return [ref.frequency_hz]
-    if ref.kind == "sum_of_sines":
-        return list(ref.frequencies_hz)
-    return []
+    """The lines of a sine or a sum of sines (``Trajectory.lines_hz``), or [] for the others."""
+    return list(ref.lines_hz) if ref.kind in ("sine", "sum_of_sines") else []
+
+
+def test_phase_names(cfg) -> set[str]:
+    """The phases that run the learner with learning off: the ones a held map can be compared on."""
+    return {ph.name for ph in cfg.phases if not ph.learning and ph.controller in ("ff", "pd+ff")}
+
+
+def hold_steps(cfg) -> tuple[int, int]:
+    """Steps to settle and to average over (:data:`WARM_MS`, :data:`AVERAGE_MS`) at ``cfg.dt_ms``."""
+    return round(WARM_MS / cfg.dt_ms), round(AVERAGE_MS / cfg.dt_ms)
 
 
 def compare(time_s: np.ndarray, recorded: np.ndarray, held: np.ndarray, lines_hz) -> dict:
@@ -120,26 +126,25 @@ def load_learner(run: RunDir, weights_phase: str | None):
     return cfg, learner, weights_phase
 
 
-def path_comparison(run: RunDir, cfg, learner, phase_name: str) -> dict:
-    """The held command along a test phase's reference against the recorded one (module doc)."""
+def path_comparison(run: RunDir, cfg, learner, phase_name: str, traces: dict) -> dict:
+    """The held command along a test phase's reference against the recorded one of its last
+    trial in ``traces`` (the run's ``read_traces()``; module doc)."""
     from experiments.loop import learner_reference
     from experiments.protocols import describe_reference
 
-    phase = next((ph for ph in cfg.phases if ph.name == phase_name), None)
-    if phase is None or phase.learning or phase.controller not in ("ff", "pd+ff"):
+    if phase_name not in test_phase_names(cfg):
         raise HeldMapError(f"{run.path}: {phase_name!r} is not a test phase that runs the learner")
+    phase = next(ph for ph in cfg.phases if ph.name == phase_name)
     ref = cfg.references_of(phase)[0]
     steps = round(ref.duration_s / cfg.dt_s)
     qs, vs = learner_reference(cfg, ref, steps)
-    traces = run.read_traces()
-    trials = sorted({RunDir.trace_position(k)[1] for k in traces if k.startswith(phase_name + "/")})
-    series = RunDir.trial_series(traces, phase_name, trials[-1]) if trials else None
+    series = RunDir.trial_series(traces, phase_name, phase.trials - 1)
     if series is None:
         raise HeldMapError(f"{run.file(RunDir.TRACE)}: no recorded trial of {phase_name!r}")
     recorded = np.asarray(series["u_ff_kpa"], dtype=np.float64)
     every = max(1, round(EVERY_MS / cfg.dt_ms))
     idx = np.arange(round(SKIP_S / cfg.dt_s), steps, every)
-    warm, average = round(WARM_MS / cfg.dt_ms), round(AVERAGE_MS / cfg.dt_ms)
+    warm, average = hold_steps(cfg)
     held = np.array([held_command_kpa(learner, (float(qs[i]), float(vs[i])), warm, average) for i in idx])
     lines = reference_lines_hz(ref)
     out = compare(idx * cfg.dt_s, recorded[idx], held, lines)
@@ -150,7 +155,7 @@ def path_comparison(run: RunDir, cfg, learner, phase_name: str) -> dict:
 def grid(cfg, learner) -> list[tuple[float, list[float], float]]:
     """The held map on :data:`GRID_ANGLES_DEG` x :data:`GRID_VELOCITIES_RAD_S`: per velocity
     ``(v, [u per angle] [kPa], slope du/dq [kPa/deg])``."""
-    warm, average = round(WARM_MS / cfg.dt_ms), round(AVERAGE_MS / cfg.dt_ms)
+    warm, average = hold_steps(cfg)
     rows = []
     for v in GRID_VELOCITIES_RAD_S:
         u = [held_command_kpa(learner, (math.radians(q), v), warm, average) for q in GRID_ANGLES_DEG]
@@ -180,15 +185,16 @@ def main(argv: list[str] | None = None) -> int:
 def _report(run: RunDir, args) -> int:
     cfg, learner, weights_phase = load_learner(run, args.weights)
     names = args.phases or [ph.name for ph in cfg.phases if ph.controller == "ff" and not ph.learning]
-    tests = {ph.name for ph in cfg.phases if not ph.learning and ph.controller in ("ff", "pd+ff")}
+    tests = test_phase_names(cfg)
     unknown = [n for n in names if n not in tests]
     if unknown:
         raise HeldMapError(f"{run.path}: not a test phase that runs the learner: {', '.join(unknown)} "
                            f"(test phases: {', '.join(sorted(tests)) or 'none'})")
     print(f"{args.run_dir} ({cfg.feedforward}, weights at the end of {weights_phase!r}); held {WARM_MS:g} ms, "
           f"averaged {AVERAGE_MS:g} ms, every {EVERY_MS:g} ms after {SKIP_S:g} s")
+    traces = run.read_traces()
     for name in names:
-        out = path_comparison(run, cfg, learner, name)
+        out = path_comparison(run, cfg, learner, name, traces)
         print(f"{name} ({out['reference']}): RMS recorded {out['rms_recorded']:.1f} kPa, held {out['rms_held']:.1f}, "
               f"of their difference {out['rms_difference']:.1f}; off the lines recorded "
               f"{out['off_lines_recorded']:.1f}, held {out['off_lines_held']:.1f}")
