@@ -41,19 +41,42 @@ def trial_metrics(desired_deg: np.ndarray, measured_deg: np.ndarray) -> dict[str
     }
 
 
+def fit_lines(time_s: np.ndarray, x: np.ndarray, lines_hz) -> tuple[np.ndarray, np.ndarray]:
+    """Least squares of ``x`` on a constant and, for each line ``f`` of ``lines_hz`` [Hz],
+    ``sin(2 pi f t)`` and ``cos(2 pi f t)``.
+
+    Returns ``(phasors, fitted)``: ``phasors[i] = a_i + 1j b_i``, so that line i's part of the fit
+    is ``a_i sin + b_i cos = |z_i| sin(2 pi f_i t + arg z_i)``, and ``fitted`` the fit at each time,
+    its constant included (``x - fitted`` is the part off the lines). The one fit behind
+    :func:`fundamental_metrics` and the scripts that split a series at its lines.
+    """
+    t = np.asarray(time_s, dtype=np.float64)
+    cols = [np.ones_like(t)]
+    for f in lines_hz:
+        w = 2 * np.pi * f
+        cols += [np.sin(w * t), np.cos(w * t)]
+    basis = np.column_stack(cols)
+    c = np.linalg.lstsq(basis, np.asarray(x, dtype=np.float64), rcond=None)[0]
+    return c[1::2] + 1j * c[2::2], basis @ c
+
+
+def line_ratio_lag(z_in: complex, z_out: complex, frequency_hz: float) -> tuple[float | None, float]:
+    """Amplitude ratio ``|z_out| / |z_in|`` (None if ``z_in`` is 0) and lag [ms] of ``z_out``
+    behind ``z_in`` at ``frequency_hz``, two phasors of :func:`fit_lines`; the lag is wrapped to
+    half a period (> 0: ``out`` is late)."""
+    lag = (np.angle(z_in) - np.angle(z_out)) / (2 * np.pi * frequency_hz)  # [s]
+    period = 1.0 / frequency_hz
+    lag = (lag + period / 2) % period - period / 2
+    return (float(abs(z_out) / abs(z_in)) if abs(z_in) else None), float(lag * 1e3)
+
+
 def fundamental_metrics(time_s: np.ndarray, desired_deg: np.ndarray, measured_deg: np.ndarray,
                         frequency_hz: float) -> dict[str, float]:
     """Phase lag [ms] and amplitude ratio of measured against desired at ``frequency_hz``."""
-    t = np.asarray(time_s, dtype=np.float64)
-    w = 2 * np.pi * frequency_hz
-    basis = np.column_stack([np.ones_like(t), np.sin(w * t), np.cos(w * t)])
-    (_, a_d, b_d), (_, a_m, b_m) = (np.linalg.lstsq(basis, np.asarray(y, dtype=np.float64), rcond=None)[0]
-                                    for y in (desired_deg, measured_deg))
-    amp_d = float(np.hypot(a_d, b_d))
-    lag = (np.arctan2(b_d, a_d) - np.arctan2(b_m, a_m)) / w  # [s]
-    period = 1.0 / frequency_hz
-    lag = (lag + period / 2) % period - period / 2
-    return {"phase_lag_ms": float(lag * 1e3), "amplitude_ratio": float(np.hypot(a_m, b_m) / amp_d) if amp_d else None}
+    (z_d,), _ = fit_lines(time_s, desired_deg, (frequency_hz,))
+    (z_m,), _ = fit_lines(time_s, measured_deg, (frequency_hz,))
+    ratio, lag_ms = line_ratio_lag(z_d, z_m, frequency_hz)
+    return {"phase_lag_ms": lag_ms, "amplitude_ratio": ratio}
 
 
 #: [Hz] the error above this is ``high_band_rmse_deg``: on the shipped references (0.25-1 Hz) the

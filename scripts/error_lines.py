@@ -37,58 +37,44 @@ from pathlib import Path
 import numpy as np
 
 from experiments.loop import TRACE_FIELDS
-from experiments.metrics import HIGH_BAND_HZ
+from experiments.metrics import HIGH_BAND_HZ, fit_lines, line_ratio_lag
 from experiments.rundir import RunDir
 
 SKIP_S = 0.5  #: the start of each trial left out by default [s]
 MAX_LINES_SHOWN = 4  #: references with more lines print only the totals
 
 
-def _basis(t: np.ndarray, lines_hz) -> np.ndarray:
-    cols = [np.ones_like(t)]
-    for f in lines_hz:
-        cols += [np.sin(2 * np.pi * f * t), np.cos(2 * np.pi * f * t)]
-    return np.column_stack(cols)
-
-
 def split_series(time_s: np.ndarray, x: np.ndarray, lines_hz) -> dict:
-    """``x`` split into its least-squares fit on a constant and the sines of ``lines_hz`` and the
-    rest. Returns ``rms``, ``at_lines``, ``off_lines`` and ``off_lines_high`` (the rest above
-    :data:`HIGH_BAND_HZ`), in ``x``'s unit, ``amplitudes`` (each line's) and ``coefficients``
-    (the fit's: the constant, then ``a_i, b_i`` of ``a sin + b cos`` per line)."""
+    """``x`` split into its least-squares fit on a constant and the sines of ``lines_hz``
+    (:func:`experiments.metrics.fit_lines`) and the rest. Returns ``rms``, ``at_lines``,
+    ``off_lines`` and ``off_lines_high`` (the rest above :data:`HIGH_BAND_HZ`), in ``x``'s unit,
+    ``amplitudes`` (each line's) and ``phasors`` (each line's ``a + 1j b`` of ``a sin + b cos``)."""
     t = np.asarray(time_s, dtype=np.float64)
     x = np.asarray(x, dtype=np.float64)
-    basis = _basis(t, lines_hz)
-    c = np.linalg.lstsq(basis, x, rcond=None)[0]
-    fitted = basis @ c
+    phasors, fitted = fit_lines(t, x, lines_hz)
     rest = x - fitted
     spectrum = np.fft.rfft(rest)
     spectrum[np.fft.rfftfreq(t.size, t[1] - t[0]) <= HIGH_BAND_HZ] = 0.0
     return {"rms": float(np.sqrt(np.mean(x * x))), "at_lines": float(np.sqrt(np.mean(fitted * fitted))),
             "off_lines": float(np.sqrt(np.mean(rest * rest))),
             "off_lines_high": float(np.sqrt(np.mean(np.fft.irfft(spectrum, t.size) ** 2))),
-            "amplitudes": [float(np.hypot(c[1 + 2 * i], c[2 + 2 * i])) for i in range(len(lines_hz))],
-            "coefficients": c}
+            "amplitudes": [float(abs(z)) for z in phasors], "phasors": phasors}
 
 
 def split_at_lines(time_s: np.ndarray, desired_deg: np.ndarray, measured_deg: np.ndarray,
                    lines_hz) -> dict:
     """The error ``desired - measured`` split by :func:`split_series`, with each line's amplitude
-    ratio and lag. Returns ``rmse``, ``at_lines``, ``off_lines``, ``off_lines_high`` [deg] and
-    ``lines``, a list of ``(hz, amplitude_ratio, lag_ms, error_amplitude_deg)``."""
+    ratio and lag (:func:`experiments.metrics.line_ratio_lag`). Returns ``rmse``, ``at_lines``,
+    ``off_lines``, ``off_lines_high`` [deg] and ``lines``, a list of ``(hz, amplitude_ratio,
+    lag_ms, error_amplitude_deg)``."""
     d = np.asarray(desired_deg, dtype=np.float64)
     m = np.asarray(measured_deg, dtype=np.float64)
     err = split_series(time_s, d - m, lines_hz)
-    cd, cm = (split_series(time_s, y, lines_hz)["coefficients"] for y in (d, m))
+    (zd, _), (zm, _) = (fit_lines(time_s, y, lines_hz) for y in (d, m))
     lines = []
     for i, f in enumerate(lines_hz):
-        zd = complex(cd[1 + 2 * i], cd[2 + 2 * i])  # a sin + b cos = |z| sin(w t + arg z)
-        zm = complex(cm[1 + 2 * i], cm[2 + 2 * i])
-        period_ms = 1e3 / f
-        lag = (np.angle(zd) - np.angle(zm)) / (2 * np.pi * f) * 1e3
-        lag = (lag + period_ms / 2) % period_ms - period_ms / 2
-        lines.append((float(f), abs(zm) / abs(zd) if abs(zd) else float("nan"), float(lag),
-                      err["amplitudes"][i]))
+        ratio, lag = line_ratio_lag(zd[i], zm[i], f)
+        lines.append((float(f), float("nan") if ratio is None else ratio, lag, err["amplitudes"][i]))
     return {"rmse": err["rms"], "at_lines": err["at_lines"], "off_lines": err["off_lines"],
             "off_lines_high": err["off_lines_high"], "lines": lines}
 

@@ -33,6 +33,7 @@ from pathlib import Path
 
 import numpy as np
 
+from experiments.metrics import fit_lines
 from experiments.rundir import RunDir
 
 WARM_MS = 1500.0  #: time held at a state before averaging [ms]
@@ -60,18 +61,14 @@ def held_command_kpa(learner, state: tuple[float, float], warm_steps: int, avera
 
 
 def lines_fit(time_s: np.ndarray, u: np.ndarray, lines_hz) -> tuple[list[tuple[float, float]], float]:
-    """Least squares of ``u`` on a constant and a sine and cosine per line: ``(amplitude, phase
-    [deg])`` per line, the phase of ``amplitude * sin(2 pi f t + phase)``, and the RMS of what
-    the fit leaves (the part off the lines)."""
-    t = np.asarray(time_s, dtype=np.float64)
-    cols = [np.ones_like(t)]
-    for f in lines_hz:
-        cols += [np.sin(2 * np.pi * f * t), np.cos(2 * np.pi * f * t)]
-    basis, x = np.column_stack(cols), np.asarray(u, dtype=np.float64)
-    c = np.linalg.lstsq(basis, x, rcond=None)[0]
-    rest = x - basis @ c
-    pairs = [(c[1 + 2 * i], c[2 + 2 * i]) for i in range(len(lines_hz))]
-    lines = [(float(math.hypot(a, b)), float(math.degrees(math.atan2(b, a)))) for a, b in pairs]
+    """Least squares of ``u`` on a constant and a sine and cosine per line
+    (:func:`experiments.metrics.fit_lines`): ``(amplitude, phase [deg])`` per line, the phase of
+    ``amplitude * sin(2 pi f t + phase)``, and the RMS of what the fit leaves (the part off the
+    lines)."""
+    x = np.asarray(u, dtype=np.float64)
+    phasors, fitted = fit_lines(time_s, x, lines_hz)
+    rest = x - fitted
+    lines = [(float(abs(z)), float(math.degrees(np.angle(z)))) for z in phasors]
     return lines, float(np.sqrt(np.mean(rest * rest)))
 
 

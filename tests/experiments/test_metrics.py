@@ -127,6 +127,39 @@ def test_the_lag_is_wrapped_to_half_a_period():
     assert fundamental_metrics(t, desired, measured, 1.0)["phase_lag_ms"] == pytest.approx(-100.0, abs=1e-6)
 
 
+def test_fit_lines_returns_each_line_of_a_hand_made_sum_as_a_phasor():
+    """c + A1 sin(w1 t + p1) + A2 sin(w2 t + p2): the phasors are A_i e^{i p_i} and the fit is the
+    series itself; a third sine the fit is not told of is left off the lines, with its RMS A / sqrt(2)
+    (over whole periods of every line the sines are orthogonal)."""
+    from experiments.metrics import fit_lines
+
+    t = np.arange(8000) * 1e-3  # 8 s: two periods of 0.25 Hz, four of 0.5 Hz, six of 0.75 Hz
+    x = 2.0 + 5.0 * np.sin(2 * np.pi * 0.25 * t + 0.3) + 1.5 * np.sin(2 * np.pi * 0.5 * t - 2.0)
+    phasors, fitted = fit_lines(t, x, (0.25, 0.5))
+    assert phasors == pytest.approx([5.0 * np.exp(0.3j), 1.5 * np.exp(-2.0j)], abs=1e-9)
+    assert np.max(np.abs(fitted - x)) < 1e-9
+    extra = 0.8 * np.sin(2 * np.pi * 0.75 * t + 1.0)
+    phasors, fitted = fit_lines(t, x + extra, (0.25, 0.5))
+    assert phasors == pytest.approx([5.0 * np.exp(0.3j), 1.5 * np.exp(-2.0j)], abs=1e-9)
+    rest = x + extra - fitted
+    assert np.sqrt(np.mean(rest * rest)) == pytest.approx(0.8 / math.sqrt(2), rel=1e-9)
+
+
+def test_line_ratio_lag_of_two_phasors_by_hand():
+    """z_out = r z_in e^{-i w L}: the ratio is r and the lag L; a zero input has no ratio."""
+    from experiments.metrics import line_ratio_lag
+
+    f = 0.2
+    z_in = 3.0 * np.exp(0.7j)
+    z_out = 0.8 * z_in * np.exp(-1j * 2 * np.pi * f * 0.35)  # 350 ms late at 0.2 Hz
+    ratio, lag_ms = line_ratio_lag(z_in, z_out, f)
+    assert ratio == pytest.approx(0.8, rel=1e-12)
+    assert lag_ms == pytest.approx(350.0, abs=1e-9)
+    assert line_ratio_lag(0j, z_out, f)[0] is None
+    # 4.5 s late at 0.2 Hz (a period of 5 s) reads as 0.5 s early
+    assert line_ratio_lag(z_in, z_in * np.exp(-1j * 2 * np.pi * f * 4.5), f)[1] == pytest.approx(-500.0, abs=1e-9)
+
+
 def test_high_band_rmse_of_two_sines_is_the_upper_ones_amplitude_over_root_2():
     """An error of 2 sin(2 pi 0.5 t) + 0.3 sin(2 pi 11 t) + 0.1 (4 s, 1 ms): above 3 Hz only the
     11 Hz sine, RMS 0.3 / sqrt(2); with the cut-off above 11 Hz nothing; at 0.25 Hz all but the mean."""
