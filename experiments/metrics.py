@@ -41,6 +41,16 @@ def trial_metrics(desired_deg: np.ndarray, measured_deg: np.ndarray) -> dict[str
     }
 
 
+def _line_basis(time_s: np.ndarray, lines_hz) -> np.ndarray:
+    """Columns 1, then sin(2 pi f t) and cos(2 pi f t) for each line f."""
+    t = np.asarray(time_s, dtype=np.float64)
+    cols = [np.ones_like(t)]
+    for f in lines_hz:
+        w = 2 * np.pi * f
+        cols += [np.sin(w * t), np.cos(w * t)]
+    return np.column_stack(cols)
+
+
 def fit_lines(time_s: np.ndarray, x: np.ndarray, lines_hz) -> tuple[np.ndarray, np.ndarray]:
     """Least squares of ``x`` on a constant and, for each line ``f`` of ``lines_hz`` [Hz],
     ``sin(2 pi f t)`` and ``cos(2 pi f t)``.
@@ -50,14 +60,34 @@ def fit_lines(time_s: np.ndarray, x: np.ndarray, lines_hz) -> tuple[np.ndarray, 
     its constant included (``x - fitted`` is the part off the lines). The one fit behind
     :func:`fundamental_metrics` and the scripts that split a series at its lines.
     """
-    t = np.asarray(time_s, dtype=np.float64)
-    cols = [np.ones_like(t)]
-    for f in lines_hz:
-        w = 2 * np.pi * f
-        cols += [np.sin(w * t), np.cos(w * t)]
-    basis = np.column_stack(cols)
+    basis = _line_basis(time_s, lines_hz)
     c = np.linalg.lstsq(basis, np.asarray(x, dtype=np.float64), rcond=None)[0]
     return c[1::2] + 1j * c[2::2], basis @ c
+
+
+#: a line of :func:`fit_lines` whose sine or cosine coefficient has a variance inflation factor
+#: above this is not to be read on its own (10: the usual mark of severe collinearity; Kutner,
+#: Nachtsheim, Neter and Li 2005, Applied Linear Statistical Models, 5th ed., section 10.5)
+VIF_LIMIT = 10.0
+
+
+def collinear_lines(time_s: np.ndarray, lines_hz, limit: float = VIF_LIMIT) -> list[tuple[float, float]]:
+    """The lines of ``lines_hz`` that :func:`fit_lines` cannot tell apart over ``time_s``:
+    ``(hz, vif)`` for each line whose sine or cosine coefficient has a variance inflation factor
+    above ``limit``: ``1 / (1 - R^2)`` of that column regressed on the fit's other columns (the
+    constant among them); 1 for a column orthogonal to the others, unbounded for one they make
+    up. Two lines much closer than ``1 / window`` are nearly collinear there: the fit still takes
+    out their sum, but how it splits it between them (each one's amplitude and phase) is not to
+    be read. An empty list when every line stands apart."""
+    basis = _line_basis(time_s, lines_hz)
+    vif = np.empty(basis.shape[1])
+    for j in range(1, basis.shape[1]):
+        x, others = basis[:, j], np.delete(basis, j, axis=1)
+        rest = x - others @ np.linalg.lstsq(others, x, rcond=None)[0]
+        spread = float(np.sum((x - x.mean()) ** 2))
+        vif[j] = spread / max(float(rest @ rest), np.finfo(float).tiny)
+    worst = np.maximum(vif[1::2], vif[2::2])
+    return [(float(f), float(v)) for f, v in zip(lines_hz, worst) if v > limit]
 
 
 def line_ratio_lag(z_in: complex, z_out: complex, frequency_hz: float) -> tuple[float | None, float]:

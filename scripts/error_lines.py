@@ -17,7 +17,10 @@ least squares on ``c + sum_i a_i sin(w_i t) + b_i cos(w_i t)`` over those lines.
   limit cycle; a command locked to the reference cannot reach it;
 - per line (references of at most :data:`MAX_LINES_SHOWN` lines): the measured angle's amplitude
   over the desired one's, its lag [ms] (> 0: the arm is late; wrapped to half a period) and the
-  error's amplitude there [deg].
+  error's amplitude there [deg]. Lines much closer than 1 / window are nearly collinear over
+  it (on the default 3.5 s, 0.17 and 0.26 Hz): the fit still takes out their sum, so the totals
+  hold, but how it splits that between them is not to be read. A note under the row names each
+  line whose variance inflation factor is above 10 (:func:`experiments.metrics.collinear_lines`).
 
 With two or more recorded trials of one reference in a phase, a row ``mean`` splits the trials'
 mean angle the same way: a part that varies from trial to trial (the learner's noise) falls by
@@ -37,7 +40,7 @@ from pathlib import Path
 import numpy as np
 
 from experiments.loop import TRACE_FIELDS
-from experiments.metrics import HIGH_BAND_HZ, fit_lines, line_ratio_lag
+from experiments.metrics import HIGH_BAND_HZ, collinear_lines, fit_lines, line_ratio_lag
 from experiments.rundir import RunDir
 
 SKIP_S = 0.5  #: the start of each trial left out by default [s]
@@ -122,6 +125,11 @@ def main(argv: list[str] | None = None) -> int:
         per_line = "" if len(lines_hz) > MAX_LINES_SHOWN else "  " + " | ".join(shown_lines)
         print(f"{name:16s} {label:>5s} {out['rmse']:6.3f} {out['at_lines']:8.3f} {out['off_lines']:9.3f} "
               f"{out['off_lines_high']:6.3f}{per_line}")
+        close = collinear_lines(t, lines_hz) if per_line else []
+        if close:
+            named = ", ".join(f"{hz:g} Hz (VIF {vif:.0f})" for hz, vif in close)
+            print(f"{'':22s} (lines {named} are nearly collinear over this window: the totals hold, "
+                  "their own ratio, lag and error do not)")
 
     for ph in phases:
         same = []  # the phase's recorded trials of its first trial's reference

@@ -33,7 +33,7 @@ from pathlib import Path
 
 import numpy as np
 
-from experiments.metrics import fit_lines
+from experiments.metrics import collinear_lines, fit_lines
 from experiments.rundir import RunDir
 
 WARM_MS = 1500.0  #: time held at a state before averaging [ms]
@@ -90,7 +90,8 @@ def hold_steps(cfg) -> tuple[int, int]:
 def compare(time_s: np.ndarray, recorded: np.ndarray, held: np.ndarray, lines_hz) -> dict:
     """Recorded against held command at the same times: per line ``(hz, recorded amplitude,
     held amplitude, ratio, recorded phase - held phase [deg])``; the RMS of their difference,
-    of each, and of each off the lines (``off_lines_recorded``, ``off_lines_held``)."""
+    of each, and of each off the lines (``off_lines_recorded``, ``off_lines_held``); ``collinear``, the
+    lines the fit cannot tell apart over ``time_s`` (:func:`experiments.metrics.collinear_lines`)."""
     (rec, rec_off), (hel, hel_off) = lines_fit(time_s, recorded, lines_hz), lines_fit(time_s, held, lines_hz)
     rows = [(f, r[0], h[0], r[0] / h[0] if h[0] > 0 else math.nan, (r[1] - h[1] + 180.0) % 360.0 - 180.0)
             for f, r, h in zip(lines_hz, rec, hel)]
@@ -98,7 +99,8 @@ def compare(time_s: np.ndarray, recorded: np.ndarray, held: np.ndarray, lines_hz
     return {"lines": rows, "rms_difference": float(np.sqrt(np.mean(d * d))),
             "rms_recorded": float(np.sqrt(np.mean(np.square(recorded)))),
             "rms_held": float(np.sqrt(np.mean(np.square(held)))),
-            "off_lines_recorded": rec_off, "off_lines_held": hel_off}
+            "off_lines_recorded": rec_off, "off_lines_held": hel_off,
+            "collinear": collinear_lines(time_s, lines_hz)}
 
 
 def load_learner(run: RunDir, weights_phase: str | None):
@@ -198,6 +200,10 @@ def _report(run: RunDir, args) -> int:
         for f, ra, ha, ratio, dphase in out["lines"]:
             print(f"  line {f:g} Hz: recorded {ra:.1f} kPa, held {ha:.1f} kPa, recorded / held {ratio:.3f}, "
                   f"recorded phase - held {dphase:+.1f} deg (a lag of {int(round(-dphase / 360.0 / f * 1e3))} ms)")
+        if out["collinear"]:
+            named = ", ".join(f"{hz:g} Hz (VIF {vif:.0f})" for hz, vif in out["collinear"])
+            print(f"  (lines {named} are nearly collinear over the trial: the off-line RMS holds, their own "
+                  "amplitudes and phases do not)")
     if args.grid:
         print("held map u [kPa]; rows: desired velocity [rad/s]; columns: desired angle [deg]")
         print("     v " + " ".join(f"{q:7.1f}" for q in GRID_ANGLES_DEG) + "  du/dq [kPa/deg]")

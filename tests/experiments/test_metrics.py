@@ -145,6 +145,21 @@ def test_fit_lines_returns_each_line_of_a_hand_made_sum_as_a_phasor():
     assert np.sqrt(np.mean(rest * rest)) == pytest.approx(0.8 / math.sqrt(2), rel=1e-9)
 
 
+def test_collinear_lines_limits():
+    """Harmonics over whole periods are orthogonal columns (every VIF exactly 1: none flagged even
+    at a limit just above 1); two lines far closer than 1 / window are not, and a line given twice
+    cannot be split at all; lines 1 / window apart or more stand apart."""
+    from experiments.metrics import collinear_lines
+
+    t = np.arange(4000) * 1e-3  # 4 s: whole periods of every k / 4 Hz
+    assert collinear_lines(t, (0.25, 0.5, 0.75), limit=1.0 + 1e-6) == []
+    twice = collinear_lines(t, (0.5, 0.5))
+    assert [hz for hz, _ in twice] == [0.5, 0.5] and min(v for _, v in twice) > 1e6
+    window = np.arange(3500) * 1e-3 + 0.5  # the scripts' default window, 3.5 s after 0.5 s
+    assert [hz for hz, _ in collinear_lines(window, (0.17, 0.26, 0.94))] == [0.17, 0.26]  # 0.09 Hz apart
+    assert collinear_lines(window, (0.2, 0.5, 0.9)) == []  # 0.3 Hz apart and more, above 1 / 3.5 s
+
+
 def test_line_ratio_lag_of_two_phasors_by_hand():
     """z_out = r z_in e^{-i w L}: the ratio is r and the lag L; a zero input has no ratio."""
     from experiments.metrics import line_ratio_lag
