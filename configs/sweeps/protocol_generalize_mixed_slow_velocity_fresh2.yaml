@@ -1,0 +1,66 @@
+# A second set of six fresh held-out references for configs/protocols/generalize_mixed_slow_velocity.yaml
+# (the base; its test phases 5-22 retargeted, its training unchanged), drawn, not chosen, after the
+# first fresh six (protocol_generalize_mixed_slow_velocity_fresh.yaml) had been used to weigh levers:
+# numpy.random.default_rng(20261218), in this order, frequencies log-uniform over 0.15-1.0 Hz (sorted
+# within a sum), sine amplitudes uniform 6-18 deg, sum amplitudes uniform 4-9 deg (two lines) or
+# 3-6 deg (three), phases uniform 0-360 deg, smooth random peaks uniform 8-18 deg with cutoffs
+# uniform 0.4-1.0 Hz and seeds drawn from 20-99, then rounded. Every reference stays inside the
+# trained angle range (+-20 deg). In the order of the test phases: a sine of 15 deg at 0.23 Hz;
+# 8 deg at 0.25 Hz + 4 deg at 0.37 Hz; smooth random seed 48, 18 deg below 0.81 Hz; a sine of
+# 16 deg at 0.22 Hz; 5 deg at 0.17 Hz + 3 deg at 0.26 Hz + 5 deg at 0.94 Hz; smooth random seed 24,
+# 8 deg below 0.75 Hz. Seeds 0-4 (the filter is seed-free: its five runs agree). Then
+#   python -m experiments.protocol_report runs/protocol_generalize_mixed_slow_velocity_fresh2 --wide --markdown
+# (docs/protocols.md, "A second fresh set").
+base: ../protocols/generalize_mixed_slow_velocity.yaml
+set:
+  phases.5.trajectory.frequency_hz: 0.23
+  phases.5.trajectory.amplitude_deg: 15.0
+  phases.6.trajectory.frequency_hz: 0.23
+  phases.6.trajectory.amplitude_deg: 15.0
+  phases.7.trajectory.frequency_hz: 0.23
+  phases.7.trajectory.amplitude_deg: 15.0
+  phases.8.trajectory.amplitudes_deg: [8.0, 4.0]
+  phases.8.trajectory.frequencies_hz: [0.25, 0.37]
+  phases.8.trajectory.phases_deg: [296.0, 76.0]
+  phases.9.trajectory.amplitudes_deg: [8.0, 4.0]
+  phases.9.trajectory.frequencies_hz: [0.25, 0.37]
+  phases.9.trajectory.phases_deg: [296.0, 76.0]
+  phases.10.trajectory.amplitudes_deg: [8.0, 4.0]
+  phases.10.trajectory.frequencies_hz: [0.25, 0.37]
+  phases.10.trajectory.phases_deg: [296.0, 76.0]
+  phases.11.trajectory.random_seed: 48
+  phases.11.trajectory.amplitude_deg: 18.0
+  phases.11.trajectory.frequency_hz: 0.81
+  phases.12.trajectory.random_seed: 48
+  phases.12.trajectory.amplitude_deg: 18.0
+  phases.12.trajectory.frequency_hz: 0.81
+  phases.13.trajectory.random_seed: 48
+  phases.13.trajectory.amplitude_deg: 18.0
+  phases.13.trajectory.frequency_hz: 0.81
+  phases.14.trajectory.frequency_hz: 0.22
+  phases.14.trajectory.amplitude_deg: 16.0
+  phases.15.trajectory.frequency_hz: 0.22
+  phases.15.trajectory.amplitude_deg: 16.0
+  phases.16.trajectory.frequency_hz: 0.22
+  phases.16.trajectory.amplitude_deg: 16.0
+  phases.17.trajectory.amplitudes_deg: [5.0, 3.0, 5.0]
+  phases.17.trajectory.frequencies_hz: [0.17, 0.26, 0.94]
+  phases.17.trajectory.phases_deg: [185.0, 32.0, 169.0]
+  phases.18.trajectory.amplitudes_deg: [5.0, 3.0, 5.0]
+  phases.18.trajectory.frequencies_hz: [0.17, 0.26, 0.94]
+  phases.18.trajectory.phases_deg: [185.0, 32.0, 169.0]
+  phases.19.trajectory.amplitudes_deg: [5.0, 3.0, 5.0]
+  phases.19.trajectory.frequencies_hz: [0.17, 0.26, 0.94]
+  phases.19.trajectory.phases_deg: [185.0, 32.0, 169.0]
+  phases.20.trajectory.random_seed: 24
+  phases.20.trajectory.amplitude_deg: 8.0
+  phases.20.trajectory.frequency_hz: 0.75
+  phases.21.trajectory.random_seed: 24
+  phases.21.trajectory.amplitude_deg: 8.0
+  phases.21.trajectory.frequency_hz: 0.75
+  phases.22.trajectory.random_seed: 24
+  phases.22.trajectory.amplitude_deg: 8.0
+  phases.22.trajectory.frequency_hz: 0.75
+grid:
+  feedforward: [snn, adaptive_filter]
+seeds: [0, 1, 2, 3, 4]
