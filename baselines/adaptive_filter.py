@@ -44,6 +44,12 @@ Basis (``basis``), computed from the MF-delayed inputs, in this order:
   ``tau`` in ``filter_time_constants_ms``, discretised exactly for an input held over the step:
   ``y <- y + (1 - exp(-dt / tau)) (z - y)``. Different lags of the same signal give the filter
   bank of Dean et al. (2010).
+- ``direction`` (``direction_scale_rad_s`` s set): ``tanh(qdot_d / s)``, the sign of the desired
+  velocity turned over about ``s`` (the MF-delayed input, so with a preview the previewed one):
+  a term of the command that steps with the direction of motion whatever the speed, which the
+  pressure loop's hold band asks for (each muscle's pressure trails its set point by up to the
+  band on the side the set point comes from) and Coulomb friction too. The Gaussians and the
+  linear channels can only smooth such a step across zero velocity.
 - ``bias`` (``bias: true``): a constant 1.
 
 Context (``contexts`` K > 1): one weight vector per context label, ``u = w_k . p`` and only
@@ -128,6 +134,9 @@ class AdaptiveFilterParams:
     rf_width: float = 1.0  #: Gaussian sigma in units of the centre spacing [-]
     filter_time_constants_ms: tuple[float, ...] = (50.0, 200.0)  #: low-pass taus of the bank [ms]
     filter_include_raw: bool = True  #: the unfiltered normalised inputs are basis signals too
+    #: None: no direction signal; a scale ``s``: the basis signal ``tanh(qdot_d / s)`` (module
+    #: docstring), the sign of the desired velocity turned over about ``s`` [rad/s]
+    direction_scale_rad_s: float | None = None
     bias: bool = True  #: a constant-1 basis signal
     #: learning rate [Pa/s per unit teaching error per unit basis activity], applied as beta * dt_s
     beta_pa_per_s: float = 5.0e3
@@ -163,6 +172,8 @@ class AdaptiveFilterParams:
         if not (isinstance(taus, tuple) and all(is_number(t) and t > 0 for t in taus)):
             problems.append(("filter_time_constants_ms", f"must be a list of finite numbers > 0 [ms], got {taus!r}"))
         check_bool(problems, "filter_include_raw", self.filter_include_raw)
+        check_optional_positive(problems, "direction_scale_rad_s", self.direction_scale_rad_s, "rad/s",
+                                "no direction signal")
         check_bool(problems, "bias", self.bias)
         if (self.basis != "rbf" and not problems and not taus and not self.filter_include_raw):
             problems.append(("filter_time_constants_ms", f"basis {self.basis!r} needs a time constant or "
@@ -258,7 +269,10 @@ class AdaptiveFilter:
         n_rbf = p.rbf_grid[0] * p.rbf_grid[1] if self._use_rbf else 0
         n_raw = n_channels if (self._use_filters and p.filter_include_raw) else 0
         self._slices = (n_rbf, n_rbf + n_raw, n_rbf + n_raw + taus.size * n_channels)
-        self.n_basis = self._slices[2] + (1 if p.bias else 0)  #: number of basis signals
+        #: 1 / s of the direction signal tanh(qdot_d / s), or None
+        self._direction_gain = None if p.direction_scale_rad_s is None else 1.0 / float(p.direction_scale_rad_s)
+        n_direction = 0 if self._direction_gain is None else 1
+        self.n_basis = self._slices[2] + n_direction + (1 if p.bias else 0)  #: number of basis signals
         #: the weight vector of each context label (and the one they share, with context_shared)
         shared = p.contexts > 1 and p.context_shared
         w_init = float(p.w_init_pa) / (2.0 if shared else 1.0)  # (the sum starts at w_init)
@@ -363,6 +377,8 @@ class AdaptiveFilter:
             state = self._filter_state
             state += self._alpha * (z - state)
             p[end_raw:end_lp] = state.ravel()
+        if self._direction_gain is not None:
+            p[end_lp] = math.tanh(x[1] * self._direction_gain)
         return p
 
     def warm_up(self, desired: tuple[float, float], measured: tuple[float, float], steps: int) -> None:
@@ -431,13 +447,15 @@ class AdaptiveFilter:
 
     @property
     def basis_labels(self) -> tuple[str, ...]:
-        """One name per basis signal, in order (``rbf[a,b]``, ``raw[ch]``, ``lp<tau>ms[ch]``, ``bias``)."""
+        """One name per basis signal, in order (``rbf[a,b]``, ``raw[ch]``, ``lp<tau>ms[ch]``,
+        ``direction``, ``bias``)."""
         channels = ("desired_angle", "desired_velocity", "measured_angle", "measured_velocity")[: self._norm_mid.size]
         n_rbf, end_raw, _ = self._slices
         labels = [f"rbf[{g // self.params.rbf_grid[1]},{g % self.params.rbf_grid[1]}]" for g in range(n_rbf)]
         labels += [f"raw[{c}]" for c in channels[: end_raw - n_rbf]]
         if self._use_filters:
             labels += [f"lp{tau:g}ms[{c}]" for tau in self.params.filter_time_constants_ms for c in channels]
+        labels += ["direction"] if self._direction_gain is not None else []
         return tuple(labels + (["bias"] if self.params.bias else []))
 
     def state_dict(self) -> dict:

@@ -99,6 +99,8 @@ def reference_run(p: AdaptiveFilterParams, dt_ms: float, inputs, errors, learnin
             for i, tau in enumerate(p.filter_time_constants_ms):
                 lowpass[i] += (1 - math.exp(-dt_ms / tau)) * (z - lowpass[i])
             parts += ([z] if p.filter_include_raw else []) + [lowpass.ravel().copy()]
+        if p.direction_scale_rad_s is not None:
+            parts.append([math.tanh(xd[1] / p.direction_scale_rad_s)])
         basis = np.concatenate(parts + ([[1.0]] if p.bias else []))
         bases.append(basis)
         if w is None:
@@ -131,7 +133,8 @@ def test_every_step_of_other_bases_matches_the_equations():
     """Filters only, no raw channels, no bias, the default eligibility delay (= io_delay_ms)."""
     p = AdaptiveFilterParams(basis="filters", filter_include_raw=False, bias=False, io_delay_ms=7.0,
                              filter_time_constants_ms=(3.0, 30.0, 90.0), beta_pa_per_s=2e4)
-    for p_case in (p, dataclasses.replace(p, basis="rbf", rbf_grid=(1, 4), bias=True)):
+    for p_case in (p, dataclasses.replace(p, basis="rbf", rbf_grid=(1, 4), bias=True),
+                   dataclasses.replace(p, direction_scale_rad_s=0.3, bias=True)):
         learner = AdaptiveFilter(p_case, dt_ms=1.0)
         learner.learning = True
         inputs, errors = trajectory(300, 1.0, seed=4)
@@ -190,6 +193,34 @@ def test_a_clip_narrower_than_the_range_holds_the_gaussians_at_its_edge():
     assert b[8] == pytest.approx(math.exp(-0.5 * (0.3 / 0.25) ** 2 - 0.5 * (0.5 / 0.75) ** 2), rel=1e-12)
     np.testing.assert_array_equal(b[:9], AdaptiveFilter(p).basis(np.array([0.2, 1.0, 0.0, 0.0]))[:9])
     assert b[9:] == pytest.approx([0.6, 0.8], rel=1e-12)
+
+
+def test_direction_signal_holds_a_step_in_the_velocity_that_the_linear_basis_smooths():
+    """A target with a step at zero velocity, y = F sign(v) + k v (the hold band's term beside a
+    damping), least squares on the basis at random velocities. By hand, for v uniform on (-a, a):
+    the best line through F sign(v) has the slope F E|v| / E[v^2] = 3 F / (2 a) and leaves an RMS of
+    F sqrt(1 - (a/2)^2 / (a^2/3)) = F / 2, at any a and any amount of data; so the linear channels
+    and the bias leave F / 2. With the direction signal tanh(v / s), s = 1e-3 rad/s, far
+    below the spread, the fit takes F on that signal and leaves only where tanh is not yet sign
+    (|v| within a few s: well under 3 % of F in RMS)."""
+    f_pa, k_pa_s = 8.0e3, 2.0e4
+    rng = np.random.default_rng(1)
+    v = rng.uniform(-1.5, 1.5, 4000)
+    y = f_pa * np.sign(v) + k_pa_s * v
+    for scale, bound in ((None, None), (1.0e-3, 0.03)):
+        p = AdaptiveFilterParams(basis="filters", filter_time_constants_ms=(), direction_scale_rad_s=scale)
+        learner = AdaptiveFilter(p)
+        basis = np.array([learner.basis(np.array([0.0, vi, 0.0, 0.0])).copy() for vi in v])
+        w, *_ = np.linalg.lstsq(basis, y, rcond=None)
+        rms = float(np.sqrt(np.mean((basis @ w - y) ** 2)))
+        if scale is None:
+            assert rms == pytest.approx(f_pa / 2.0, rel=0.03)
+        else:
+            assert learner.basis_labels[-2:] == ("direction", "bias")
+            assert rms < bound * f_pa
+            assert w[-2] == pytest.approx(f_pa, rel=0.01)
+    with pytest.raises(ParameterError, match="direction_scale_rad_s"):
+        AdaptiveFilterParams(direction_scale_rad_s=0.0)
 
 
 def test_velocity_gaussians_dense_near_zero_follow_asinh_spacing():
