@@ -80,13 +80,14 @@ def collinear_lines(time_s: np.ndarray, lines_hz, limit: float = VIF_LIMIT) -> l
     out their sum, but how it splits it between them (each one's amplitude and phase) is not to
     be read. An empty list when every line stands apart."""
     basis = _line_basis(time_s, lines_hz)
-    vif = np.empty(basis.shape[1])
-    for j in range(1, basis.shape[1]):
+
+    def vif(j: int) -> float:  # of column j, regressed on all the others
         x, others = basis[:, j], np.delete(basis, j, axis=1)
         rest = x - others @ np.linalg.lstsq(others, x, rcond=None)[0]
-        spread = float(np.sum((x - x.mean()) ** 2))
-        vif[j] = spread / max(float(rest @ rest), np.finfo(float).tiny)
-    worst = np.maximum(vif[1::2], vif[2::2])
+        return float(np.sum((x - x.mean()) ** 2)) / max(float(rest @ rest), np.finfo(float).tiny)
+
+    sines_cosines = np.array([vif(j) for j in range(1, basis.shape[1])])  # the constant's is not needed
+    worst = np.maximum(sines_cosines[0::2], sines_cosines[1::2])
     return [(float(f), float(v)) for f, v in zip(lines_hz, worst) if v > limit]
 
 
