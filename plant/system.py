@@ -30,7 +30,12 @@ from plant.chamber import ChamberParams, pressure_rate
 from plant.errors import ParameterError, PlantDivergedError
 from plant.integrator import STABLE_STEP_RATIO, IntegratorParams
 from plant.muscle import MuscleParams, muscle_force, muscle_volume
-from plant.pressure_controller import PressureControllerParams, bang_bang_command, pwm_pulse_substeps
+from plant.pressure_controller import (
+    PressureControllerParams,
+    bang_bang_command,
+    proportional_opening,
+    pwm_pulse_substeps,
+)
 from plant.valve import ValveParams, mass_flow
 
 #: the values of :attr:`PlantParams.start_pressures`
@@ -105,9 +110,9 @@ N_ODE = ODE_STOP - ODE_START
 (P_R0, P_ALPHA0, P_K, P_L0, P_C_CON, P_C_REL,
  P_SUPPLY_ABS, P_C_SONIC, P_B, P_X_LAM, P_TAU_VALVE,
  P_V_DEAD, P_N, P_T, P_ATM,
- P_P0, P_KIND, P_DEADBAND, P_PWM_PERIOD, P_PWM_MIN, P_PWM_FULL,
+ P_P0, P_KIND, P_DEADBAND, P_PWM_PERIOD, P_PWM_MIN, P_PWM_FULL, P_PROP_FULL,
  P_PULLEY, P_EPS0, P_J, P_GRAV, P_VISC, P_COUL, P_COUL_W, P_LIMIT, P_STOP_K, P_STOP_C,
- P_METHOD, P_SUBSTEPS, N_PARAMS) = range(34)
+ P_METHOD, P_SUBSTEPS, N_PARAMS) = range(35)
 
 
 def pack_params(params: PlantParams) -> np.ndarray:
@@ -121,7 +126,7 @@ def pack_params(params: PlantParams) -> np.ndarray:
         v.critical_pressure_ratio, v.laminar_pressure_ratio, v.switching_time_s,
         c.dead_volume_m3, c.polytropic_index, c.air_temperature_k, c.atmospheric_pressure_pa,
         pc.mean_pressure_gauge_pa, float(pc.kind_code), pc.deadband_pa, pc.pwm_period_s,
-        pc.pwm_min_pulse_s, pc.pwm_full_duty_error_pa,
+        pc.pwm_min_pulse_s, pc.pwm_full_duty_error_pa, pc.proportional_full_opening_error_pa,
         a.pulley_radius_m, a.pre_contraction, a.inertia_kg_m2, a.gravity_torque_amplitude_n_m,
         a.viscous_friction_n_m_s_rad, a.coulomb_friction_n_m, a.coulomb_smoothing_rad_s,
         a.angle_limit_rad, a.end_stop_stiffness_n_m_rad, a.end_stop_damping_n_m_s_rad,
@@ -191,7 +196,8 @@ def initial_state(params: PlantParams, angle_rad: float = 0.0) -> np.ndarray:
 def vector_field(x, command1, command2, p, out, torque_n_m):
     """Time derivative of the integrated state ``x`` (angle ... exhaust2_opening) into ``out``.
 
-    ``command1``, ``command2`` are the valve commands (+1 fill, 0 hold, -1 exhaust);
+    ``command1``, ``command2`` are the valve commands, signed openings in [-1, 1] (+1 fill, 0 hold,
+    -1 exhaust for the on/off laws; continuous for the proportional one);
     ``torque_n_m`` the external joint torque [N m].
     """
     angle = x[0]
@@ -228,8 +234,10 @@ def vector_field(x, command1, command2, p, out, torque_n_m):
         out[2 + j] = pressure_rate(pressure, flow, volume + p[P_V_DEAD], slope * eps_rate,
                                    p[P_N], temperature)
         command = command1 if j == 0 else command2
-        out[4 + 2 * j] = ((1.0 if command > 0.0 else 0.0) - inlet) / p[P_TAU_VALVE]
-        out[5 + 2 * j] = ((1.0 if command < 0.0 else 0.0) - exhaust) / p[P_TAU_VALVE]
+        # the command is a signed opening in [-1, 1]: +-1 or 0 for the on/off laws, continuous for
+        # the proportional one
+        out[4 + 2 * j] = (max(command, 0.0) - inlet) / p[P_TAU_VALVE]
+        out[5 + 2 * j] = (max(-command, 0.0) - exhaust) / p[P_TAU_VALVE]
 
 
 @numba.njit(cache=True)
@@ -249,6 +257,7 @@ def tick_kernel(state, command_pa, p, dt, torque_n_m):
     h = dt / substeps
     atm = p[P_ATM]
     pwm = p[P_KIND] == 1.0
+    proportional = p[P_KIND] == 2.0
     period_substeps = max(1.0, math.floor(p[P_PWM_PERIOD] / h + 0.5))
     min_pulse_substeps = math.ceil(p[P_PWM_MIN] / h - 1e-9)
     x = state[ODE_START:ODE_STOP].copy()
@@ -275,6 +284,9 @@ def tick_kernel(state, command_pa, p, dt, torque_n_m):
             c2 = (1.0 if pulse2 > 0.0 else -1.0) if phase < abs(pulse2) else 0.0
             phase += 1.0
             state[S_PHASE] = 0.0 if phase >= period_substeps else phase
+        elif proportional:
+            c1 = proportional_opening(e1, p[P_PROP_FULL])
+            c2 = proportional_opening(e2, p[P_PROP_FULL])
         else:
             c1 = bang_bang_command(e1, p[P_DEADBAND])
             c2 = bang_bang_command(e2, p[P_DEADBAND])

@@ -345,6 +345,12 @@ def test_protocol_configs_use_the_main_jobs_model(path):
         assert other["pd"]["kp"] < main["pd"]["kp"]
         other["pd"]["kp"] = main["pd"]["kp"]
         assert other["phases"] == to_plain(load_config(REPO / "configs" / "protocols" / "payload.yaml"))["phases"]
+    if path.stem == "payload_proportional":  # payload.yaml on the pressure loop without a hold band: that key only
+        law = ["plant.pressure_controller.kind=proportional", f"name={path.stem}"]
+        assert main["plant"]["pressure_controller"]["kind"] != "proportional"
+        assert other == to_plain(load_config(REPO / "configs" / "protocols" / "payload.yaml", law))
+        assert cfg.name == path.stem
+        return
     if path.stem == "generalize_wide_fields":  # generalize.yaml on a larger, broader granule code: those two only
         wide = ["cerebellum.sizes.gr=1000", "cerebellum.encoding.rf_width=1.5"]
         base = to_plain(load_config(REPO / "configs" / "protocols" / "generalize.yaml", wide))
