@@ -122,6 +122,15 @@ class Config:
     #: point (a cerebellum that keeps running while the arm is held) instead of from rest with a
     #: zero command. 0: none. A whole number of dt_ms, at most MAX_WARMUP_MS
     feedforward_warmup_ms: float = 0.0
+    #: which desired state the warm-up holds. ``preview``: the learner's first input, with the
+    #: preview (``(q_p(0), qdot_p(0))``, as the loop hands it every tick). ``desired``: the
+    #: reference's own first state ``(q_d(0), qdot_d(0))``, without the preview. With a preview
+    #: that a first-order low-pass of time constant P undoes (the SNN's decoder), a warm-up held on
+    #: the previewed state leaves that low-pass at the command for the state P ahead, so the trial
+    #: starts about P times the command's rate off, and the error decays with P; held on the
+    #: desired state the low-pass starts where the lead's exact solution has it (for a map linear
+    #: in the state; docs/protocols.md, "The warm-up and the lead")
+    feedforward_warmup_state: Literal["preview", "desired"] = "preview"
     #: ``trained``: the learner's state inputs are clipped to the span its learning phases' desired
     #: states reach (their angle and velocity, minimum to maximum), written into
     #: ``cerebellum.encoding`` and ``adaptive_filter`` (``angle_clip_rad``, ``velocity_clip_rad_s``)

@@ -19,7 +19,8 @@ reference ahead; near a trial's end it sees the reference's formula run on past 
 at t instead of the state at t + P. The
 tracking error of tick k is q_d(t) - q(t), and so are the PD's and the teaching signal's errors.
 With ``feedforward_warmup_ms: W`` the learner is first stepped W/dt times on the first tick's
-desired state (q_p(0), qdot_p(0)) with the arm held at rest at its start angle, learning off and
+desired state (q_p(0), qdot_p(0); with ``feedforward_warmup_state: desired``, (q_d(0), qdot_d(0))
+without the preview) with the arm held at rest at its start angle, learning off and
 its command not applied (``warm_up``): the trial starts from that state's operating point rather
 than from a network at rest. The learner is any feed-forward learner of
 :mod:`experiments.feedforward`; the loop calls ``start_trial`` before the first tick and
@@ -201,7 +202,8 @@ def run_trial(cfg: Config, phase: Phase, arm, pd, learner, trial: int = 0, *,
     if use_ff:
         warm_steps = round(cfg.feedforward_warmup_ms / cfg.dt_ms)
         if warm_steps:  # the first tick's desired state, the arm held at rest where it starts
-            learner.warm_up((ff_q[0], ff_v[0]), (traj.start_rad, 0.0), warm_steps)
+            held = (ref_q[0], ref_v[0]) if cfg.feedforward_warmup_state == "desired" else (ff_q[0], ff_v[0])
+            learner.warm_up(held, (traj.start_rad, 0.0), warm_steps)
         learner.start_trial(steps)
     trace = TrialTrace(steps, dt_s, ref, cfg.plant_of(phase).chamber.atmospheric_pressure_pa)
     raster_steps = min(steps, round(cfg.recording.raster_window_s / dt_s)) if use_ff else 0

@@ -155,7 +155,8 @@ def _default_phases() -> tuple[Phase, ...]:
 PHASE_WORLD_BLOCKS = ("trajectory", "plant", "disturbance")
 #: what is the same in every phase: the learner's structure and how it runs
 PHASE_FIXED_KEYS = ("feedforward", "feedforward_period_ms", "feedforward_preview_ms", "feedforward_preview_kind",
-                    "feedforward_warmup_ms", "feedforward_clip", "cerebellum", "adaptive_filter", "ilc", "runtime")
+                    "feedforward_warmup_ms", "feedforward_warmup_state", "feedforward_clip", "cerebellum",
+                    "adaptive_filter", "ilc", "runtime")
 
 
 def _merged(base: Any, over: dict) -> dict:

@@ -325,3 +325,24 @@ def test_a_warm_up_runs_the_learner_on_the_first_desired_state_before_the_trial(
     assert learner.ticks == 100  # the warm-up's ticks are not the trial's: it went through warm_up only
     run_trial(dataclasses.replace(cfg, feedforward_warmup_ms=0.0), Phase("q", "ff", False, 1), arm, pd, learner)
     assert not any(e[0] == "warm_up" for e in learner.events[3:] if isinstance(e, tuple))  # 0: none
+
+
+@pytest.mark.parametrize("kind", ["shift", "lead"])
+def test_a_warm_up_on_the_desired_state_holds_the_reference_without_its_preview(kind):
+    # The shipped sine q_d = A sin(w t) at t = 0: the desired state is (0, A w) whatever the
+    # preview; the previewed one is (A sin(w P), A w cos(w P)) shifted, and (0 + P A w, A w + P 0)
+    # led, since qddot_d(0) = 0. The warm-up holds the first with `desired`, the second with
+    # `preview` (the default).
+    overrides = ["trajectory.duration_s=0.1", "feedforward_warmup_ms=250", "feedforward_preview_ms=100",
+                 f"feedforward_preview_kind={kind}"]
+    traj = load_config(REPO / "configs" / "ff_pd.yaml", overrides).trajectory
+    a, w, lead = math.radians(traj.amplitude_deg), 2 * math.pi * traj.frequency_hz, 0.1
+    previewed = (a * math.sin(w * lead), a * w * math.cos(w * lead)) if kind == "shift" else (a * w * lead, a * w)
+    for state, expected in (("preview", previewed), ("desired", (0.0, a * w))):
+        cfg = load_config(REPO / "configs" / "ff_pd.yaml", overrides + [f"feedforward_warmup_state={state}"])
+        arm, pd = PamArm(cfg.plant, dt_s=cfg.dt_s), PDController(cfg.pd, dt_s=cfg.dt_s)
+        learner = StubLearner()
+        run_trial(cfg, Phase("p", "ff", False, 1), arm, pd, learner)
+        (_, desired, measured, steps) = learner.events[1]
+        assert steps == 250 and measured == (traj.start_rad, 0.0)
+        assert desired == pytest.approx(expected, abs=1e-12)
