@@ -220,6 +220,7 @@ phases:
      "phases.1.references.1.duration_s"),
     ("{name: b, controller: pd, disturbance: {kind: wobble, torque_n_m: 1.0}}", "phases.1.disturbance.kind"),
     ("{name: b, controller: pd+ff, feedforward_warmup_ms: 500}", "phases.1.feedforward_warmup_ms"),
+    ("{name: b, controller: pd+ff, feedforward_warmup_state: desired}", "phases.1.feedforward_warmup_state"),
     ("{name: b, controller: pd+ff, learning_rate_scale: 0.5}", "phases.1.learning_rate_scale"),
 ])
 def test_bad_phase_blocks_exit_2_naming_the_dotted_key(tmp_path, capsys, phase, key):
@@ -417,6 +418,13 @@ def test_protocol_configs_use_the_main_jobs_model(path):
                  f"name={path.stem}"]
         assert other == to_plain(load_config(REPO / "configs" / "protocols" / "generalize_mixed_rich.yaml", dense))
         assert cfg.name == path.stem
+        return
+    if path.stem == "generalize_mixed_slow_velocity_pk1600_proportional":  # the 1,600-cell config on the
+        # pressure loop without a hold band, the warm-up held on the reference's own first state: those two only
+        slow = REPO / "configs" / "protocols" / "generalize_mixed_slow_velocity_pk1600.yaml"
+        keys = ["plant.pressure_controller.kind=proportional", "feedforward_warmup_state=desired", f"name={path.stem}"]
+        assert load_config(slow).feedforward_warmup_state == "preview"
+        assert other == to_plain(load_config(slow, keys)) and cfg.name == path.stem
         return
     if path.stem == "generalize_mixed_slow_velocity_pk1600":  # generalize_mixed_slow_velocity.yaml with twice
         # the Purkinje, olive and DCN cells: those three sizes only
