@@ -98,6 +98,9 @@ def main(argv: list[str] | None = None) -> int:
         ap.error(f"--config: {err}")
     if not 0 <= args.skip_s < cfg.trajectory.duration_s:
         ap.error(f"need 0 <= --skip-s < the reference's {cfg.trajectory.duration_s:g} s")
+    if cfg.plant.pressure_controller.kind != "bang_bang":  # the bands and the counts are the bang-bang law's
+        ap.error(f"--config: plant.pressure_controller.kind is {cfg.plant.pressure_controller.kind!r}; this script "
+                 f"sets the bang-bang law's hold band and counts its on/off switches (kind: bang_bang)")
     h_s = cfg.dt_s / cfg.plant.integrator.substeps
     print(f"{'payload [kg]':>12} {'band [kPa]':>10} {'switches/s':>15} {'reversals/s':>13} "
           f"{'open':>11} {'PD RMSE [deg]':>13}")

@@ -49,6 +49,16 @@ def test_bad_arguments_exit_2():
     assert e.value.code == 2
 
 
+def test_a_config_of_another_pressure_law_exits_2(tmp_path, capsys):
+    config = tmp_path / "proportional.yaml"
+    config.write_text("base: " + str(_PATH.parents[1] / "configs" / "ff_pd.yaml") + "\n"
+                      "set:\n  plant.pressure_controller.kind: proportional\n")
+    with pytest.raises(SystemExit) as e:
+        valve_switching.main(["--config", str(config)])
+    assert e.value.code == 2
+    assert "plant.pressure_controller.kind is 'proportional'" in capsys.readouterr().err
+
+
 def test_a_config_that_does_not_load_exits_2(tmp_path, capsys):
     with pytest.raises(SystemExit) as e:
         valve_switching.main(["--config", str(tmp_path / "missing.yaml")])
