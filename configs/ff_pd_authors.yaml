@@ -2,10 +2,13 @@
 # commit 370b7ac of GitHub Yujia-Zhang0913/bindsnet (feedback + network, probably the paper's
 # Fig. (a); docs/model.md section 4 gives each value's file and line). What this config cannot
 # express is listed in docs/model.md section 4 ("What ff_pd_authors.yaml cannot express"); the
-# plant is ours throughout (solenoid valves, Tondu-Lopez muscles), not their Simscape model.
+# plant is ours throughout (2/2 valves, Tondu-Lopez muscles), not their Simscape model.
 name: ff_pd_authors
 seed: 0
 dt_ms: 1.0
+# their pressure loop is a continuous PI driving a proportional spool valve, with no hold band
+# (docs/model.md section 4, item 15): the nearest law here is the proportional opening
+plant: {pressure_controller: {kind: proportional}}
 # 10 - 10 cos(0.2 t) deg: 0.2 rad/s = 0.0318 Hz, one 50 s episode per trial
 trajectory: {kind: sine, amplitude_deg: 10.0, frequency_hz: 0.031830988618379, offset_deg: 10.0,
              phase_deg: -90.0, duration_s: 50.0}
