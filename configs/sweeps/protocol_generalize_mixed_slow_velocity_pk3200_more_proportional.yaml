@@ -2,7 +2,7 @@
 # loop, the warm-up held on the reference's own first state, the six more held-out references) with
 # twice the Purkinje, olive and DCN cells again (3,200 each; 4,000 granule cells as there), the SNN,
 # seeds 0-4: whether the larger model that brings the second fresh set's smallest reference under
-# 1.0 of PD keeps the other references where the 1,600-cell model has them. About 15 min a run, two
+# 1.0 of PD keeps the other references where the 1,600-cell model has them. About 10 min a run, two
 # at a time on the 2-core python machine. Then
 #   python -m experiments.protocol_report runs/protocol_generalize_mixed_slow_velocity_pk3200_more_proportional --wide --markdown
 # (docs/protocols.md, "A pressure loop without a hold band").

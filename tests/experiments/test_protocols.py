@@ -5,6 +5,7 @@ import math
 
 import numpy as np
 import pytest
+import yaml
 
 from experiments.configfile import load_config
 from experiments.metrics import disturbance_metrics
@@ -426,6 +427,13 @@ def test_protocol_configs_use_the_main_jobs_model(path):
         assert load_config(slow).feedforward_warmup_state == "preview"
         assert other == to_plain(load_config(slow, keys)) and cfg.name == path.stem
         return
+    if path.stem == "generalize_mixed_slow_velocity_pk3200_proportional":  # the proportional 1,600-cell
+        # config with the Purkinje, olive and DCN layers doubled again: those three sizes only
+        prop = REPO / "configs" / "protocols" / "generalize_mixed_slow_velocity_pk1600_proportional.yaml"
+        more = [f"cerebellum.sizes.{k}=3200" for k in ("pk", "io", "dcn")] + [f"name={path.stem}"]
+        assert cfg.cerebellum.sizes.pk == 2 * load_config(prop).cerebellum.sizes.pk
+        assert other == to_plain(load_config(prop, more)) and cfg.name == path.stem
+        return
     if path.stem == "generalize_mixed_slow_velocity_pk1600":  # generalize_mixed_slow_velocity.yaml with twice
         # the Purkinje, olive and DCN cells: those three sizes only
         slow = REPO / "configs" / "protocols" / "generalize_mixed_slow_velocity.yaml"
@@ -455,6 +463,32 @@ def test_trained_span_clip_is_the_trained_sines_peak_angle_and_velocity():
                                                            2 * math.pi * ref.frequency_hz * a), abs=1e-4)
     tested = [cfg.trajectory_of(ph) for ph in cfg.phases if ph.name.endswith("_larger")]
     assert tested and all(t.amplitude_deg > ref.amplitude_deg for t in tested)  # the protocol tests beyond it
+
+
+def test_the_3200_cell_sweeps_run_the_3200_cell_protocol_config():
+    """The 3,200-cell sweeps of docs/protocols.md ("Seeds no choice saw") reach their sizes
+    through the 1,600-cell sweeps; the runs of the one on the config's own references are that
+    config's, but for the name (their run directories were written under the 1,600-cell name)."""
+    from experiments.sweep_spec import load_sweep
+
+    protocol = REPO / "configs" / "protocols" / "generalize_mixed_slow_velocity_pk3200_proportional.yaml"
+    pattern = "protocol_generalize_mixed_slow_velocity_pk3200*_proportional*.yaml"
+    sweeps = sorted((REPO / "configs" / "sweeps").glob(pattern))
+    assert len(sweeps) == 6  # the second fresh set, the eighteen others, seeds 5-9 of two
+    for path in sweeps:  # each sets the three sizes on a proportional 1,600-cell sweep, or takes a
+        # 3,200-cell sweep on other seeds (resolving them all takes 40 s: read the files instead)
+        spec = yaml.safe_load(path.read_text())
+        if spec["base"].startswith("protocol_generalize_mixed_slow_velocity_pk3200"):
+            assert set(spec) == {"base", "seeds"} and (path.parent / spec["base"]).exists(), path.name
+            continue
+        assert spec["base"].startswith("protocol_generalize_mixed_slow_velocity_pk1600"), path.name
+        assert spec["base"].endswith("_proportional.yaml") and (path.parent / spec["base"]).exists(), path.name
+        assert spec["set"] == {f"cerebellum.sizes.{k}": 3200 for k in ("pk", "io", "dcn")}, path.name
+    (run, *_) = load_sweep(REPO / "configs" / "sweeps" /
+                           "protocol_generalize_mixed_slow_velocity_pk3200_proportional.yaml").runs
+    want = to_plain(load_config(protocol, [f"feedforward={run.config.feedforward}", f"seed={run.seed}",
+                                           f"name={run.config.name}"]))
+    assert to_plain(run.config) == want
 
 
 def test_payload_protocol_at_least_doubles_the_links_inertia():

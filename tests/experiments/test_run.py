@@ -22,7 +22,8 @@ SHIPPED = sorted((REPO / "configs").glob("*.yaml")) + sorted((REPO / "configs" /
 #: even shortened (4,000 granule cells): their end-to-end run is in the opt-in slow group
 #: (test_protocols.py asserts what they add to the config they copy)
 SLOW_COPIES = {"generalize_mixed_slow_velocity.yaml", "generalize_mixed_slow_velocity_pk1600.yaml",
-               "generalize_mixed_slow_velocity_pk1600_proportional.yaml"}
+               "generalize_mixed_slow_velocity_pk1600_proportional.yaml",
+               "generalize_mixed_slow_velocity_pk3200_proportional.yaml"}
 END_TO_END = [pytest.param(p, marks=pytest.mark.slow) if p.name in SLOW_COPIES else p for p in SHIPPED]
 
 
