@@ -11,6 +11,7 @@ from experiments.configfile import load_config
 from experiments.metrics import disturbance_metrics
 from experiments.protocols import protocol_summary
 from experiments.schema import to_plain
+from experiments.sweep_spec import load_sweep
 from helpers.runs import REPO, _metrics, _only_run_dir, _run
 
 SHORT_WORLD = """\
@@ -337,6 +338,12 @@ def test_set_reaches_a_phase_disturbance(tmp_path):
 PROTOCOLS = sorted((REPO / "configs" / "protocols").glob("*.yaml"))
 
 
+#: protocol configs that are another one with the Purkinje, olive and DCN layers doubled
+DOUBLED_CELLS = {"generalize_mixed_slow_velocity_pk1600": ("generalize_mixed_slow_velocity.yaml", 1600),
+                 "generalize_mixed_slow_velocity_pk3200_proportional":
+                     ("generalize_mixed_slow_velocity_pk1600_proportional.yaml", 3200)}
+
+
 @pytest.mark.parametrize("path", PROTOCOLS, ids=lambda p: p.name)
 def test_protocol_configs_use_the_main_jobs_model(path):
     main = to_plain(load_config(REPO / "configs" / "ff_pd.yaml"))
@@ -427,19 +434,13 @@ def test_protocol_configs_use_the_main_jobs_model(path):
         assert load_config(slow).feedforward_warmup_state == "preview"
         assert other == to_plain(load_config(slow, keys)) and cfg.name == path.stem
         return
-    if path.stem == "generalize_mixed_slow_velocity_pk3200_proportional":  # the proportional 1,600-cell
-        # config with the Purkinje, olive and DCN layers doubled again: those three sizes only
-        prop = REPO / "configs" / "protocols" / "generalize_mixed_slow_velocity_pk1600_proportional.yaml"
-        more = [f"cerebellum.sizes.{k}=3200" for k in ("pk", "io", "dcn")] + [f"name={path.stem}"]
-        assert cfg.cerebellum.sizes.pk == 2 * load_config(prop).cerebellum.sizes.pk
-        assert other == to_plain(load_config(prop, more)) and cfg.name == path.stem
-        return
-    if path.stem == "generalize_mixed_slow_velocity_pk1600":  # generalize_mixed_slow_velocity.yaml with twice
-        # the Purkinje, olive and DCN cells: those three sizes only
-        slow = REPO / "configs" / "protocols" / "generalize_mixed_slow_velocity.yaml"
-        more = [f"cerebellum.sizes.{k}=1600" for k in ("pk", "io", "dcn")] + [f"name={path.stem}"]
-        assert cfg.cerebellum.sizes.pk == 2 * load_config(slow).cerebellum.sizes.pk
-        assert other == to_plain(load_config(slow, more)) and cfg.name == path.stem
+    if path.stem in DOUBLED_CELLS:  # another protocol config with twice the Purkinje, olive and DCN
+        # cells: those three sizes only
+        name, n = DOUBLED_CELLS[path.stem]
+        copied = REPO / "configs" / "protocols" / name
+        assert n == 2 * load_config(copied).cerebellum.sizes.pk
+        more = [f"cerebellum.sizes.{k}={n}" for k in ("pk", "io", "dcn")] + [f"name={path.stem}"]
+        assert other == to_plain(load_config(copied, more)) and cfg.name == path.stem
         return
     for key in ("dt_ms", "trajectory", "plant", "pd", "teaching", "cerebellum", "adaptive_filter", "ilc", "runtime"):
         assert main[key] == other[key], key
@@ -469,8 +470,6 @@ def test_the_3200_cell_sweeps_run_the_3200_cell_protocol_config():
     """The 3,200-cell sweeps of docs/protocols.md ("Seeds no choice saw") reach their sizes
     through the 1,600-cell sweeps; the runs of the one on the config's own references are that
     config's, but for the name (their run directories were written under the 1,600-cell name)."""
-    from experiments.sweep_spec import load_sweep
-
     protocol = REPO / "configs" / "protocols" / "generalize_mixed_slow_velocity_pk3200_proportional.yaml"
     pattern = "protocol_generalize_mixed_slow_velocity_pk3200*_proportional*.yaml"
     sweeps = sorted((REPO / "configs" / "sweeps").glob(pattern))
