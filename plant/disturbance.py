@@ -23,6 +23,7 @@ left out: the bound is conservative.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 from typing import Literal
 
@@ -87,6 +88,7 @@ class Disturbance:
         return out
 
 
+@functools.lru_cache(maxsize=1024)  # a pure function of frozen parameters, asked once per phase
 def holding_torque_n_m(plant, reach_rad: float, samples: int = 201) -> float:
     """The largest external torque [N m] the muscles hold at every angle in [-reach, reach].
 

@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import dataclasses
 import difflib
+import functools
 import math
 import re
 import reprlib
@@ -162,6 +163,13 @@ def _convert(hint: Any, value: Any, path: str, problems: list[Problem], infinite
     raise TypeError(f"unsupported type hint {hint!r} at {path}")
 
 
+@functools.lru_cache(maxsize=None)
+def _hints(cls: type) -> dict[str, Any]:
+    """``typing.get_type_hints(cls)``, once per class (a config builds the same classes hundreds
+    of times; callers only read the dict)."""
+    return typing.get_type_hints(cls)
+
+
 def _build(cls: type, data: Any, path: str, problems: list[Problem]) -> Any:
     if data is None:
         data = {}
@@ -170,7 +178,7 @@ def _build(cls: type, data: Any, path: str, problems: list[Problem]) -> Any:
     if not isinstance(data, dict):
         problems.append((path, f"must be a mapping of {cls.__name__} fields, got {type(data).__name__} {quote(data)}"))
         return MISSING
-    hints = typing.get_type_hints(cls)
+    hints = _hints(cls)
     fields = {f.name: f for f in dataclasses.fields(cls) if f.init}
     before = len(problems)
     for key in data:
@@ -236,7 +244,7 @@ def unknown_key(cls: type, dotted: str) -> str:
         hint = _unwrap_optional(hint)
         origin = get_origin(hint)
         if dataclasses.is_dataclass(hint):
-            hints = typing.get_type_hints(hint)
+            hints = _hints(hint)
             if part not in hints:
                 close = difflib.get_close_matches(part, list(hints), n=3, cutoff=0.6)
                 where = ".".join(parts[:i + 1])
@@ -258,7 +266,7 @@ def field_hint(cls: type, dotted: str) -> Any:
         hint = _unwrap_optional(hint)
         origin = get_origin(hint)
         if dataclasses.is_dataclass(hint):
-            hints = typing.get_type_hints(hint)
+            hints = _hints(hint)
             if part not in hints:
                 return MISSING
             hint = hints[part]

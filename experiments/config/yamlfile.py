@@ -13,6 +13,8 @@ or BindsNET.
 
 from __future__ import annotations
 
+import copy
+import functools
 import os
 import stat
 import sys
@@ -153,7 +155,15 @@ def _check_expanded_size(root) -> None:
 
 def parse_yaml(text: str) -> Any:
     """The value of one YAML document, read safely; ``yaml.YAMLError`` (:class:`YamlRefused` for
-    the refusals in the module docstring) if it cannot be read."""
+    the refusals in the module docstring) if it cannot be read.
+
+    The value is the caller's own (a copy): a sweep reads the same task and model files once per
+    run, and parsing, not copying, is what costs."""
+    return copy.deepcopy(_parse(text))
+
+
+@functools.lru_cache(maxsize=64)  # texts of at most MAX_YAML_BYTES
+def _parse(text: str) -> Any:
     loader = _ConfigLoader(text)
     try:
         return loader.get_single_data()

@@ -114,6 +114,17 @@ def test_missing_file(tmp_path):
     assert "file not found" in str(err.value)
 
 
+def test_a_file_read_again_is_read_anew_and_its_value_is_the_callers(tmp_path):
+    path = tmp_path / "c.yaml"
+    path.write_text("pd: {kp: 1.0}\nphases: [{name: a}]\n")
+    first = read_yaml(path)
+    first["pd"]["kp"] = 9.0  # a caller changing what it was given (the loader merges in place)
+    first["phases"].append({"name": "b"})
+    assert read_yaml(path) == {"pd": {"kp": 1.0}, "phases": [{"name": "a"}]}
+    path.write_text("pd: {kp: 2.0}\n")
+    assert read_yaml(path) == {"pd": {"kp": 2.0}}
+
+
 @pytest.mark.parametrize("override, expect", [
     ("pd.kp", "expected dotted.key=value"),
     ("pd.kpp=1", "no such key"),
