@@ -280,7 +280,7 @@ def test_sigkill_then_resume_gives_the_uninterrupted_metrics(short_cfg, tmp_path
     out = tmp_path / "killed"
     proc = subprocess.Popen([sys.executable, "-m", "experiments.run", str(short_cfg), "--out", str(out)],
                             cwd=REPO, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    deadline = time.monotonic() + 120
+    deadline = time.monotonic() + 300  # a guard against a hang: a cold compile on a loaded machine takes minutes
     while time.monotonic() < deadline and proc.poll() is None:
         found = list(out.glob("*/metrics.json")) if out.exists() else []
         if found and len(json.loads(found[0].read_text())["phases"].get("train", {}).get("rmse_deg", [])) >= 1:

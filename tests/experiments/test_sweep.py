@@ -108,7 +108,7 @@ def test_a_killed_sweep_resumes_and_finds_every_run_exactly_once(tmp_path):
     first = None
     killed_while_running = False
     try:
-        deadline = time.monotonic() + 90
+        deadline = time.monotonic() + 300  # a guard against a hang, not a timing
         while first is None and time.monotonic() < deadline and proc.poll() is None:
             for m in sweep_dir.glob("*/metrics.json"):
                 try:

@@ -54,7 +54,7 @@ def sigterm_after_first_training_trial(args: list, out: Path, poll_s: float = 0.
     Returns ``(returncode, stderr, run_dir)``; ``run_dir`` is None if the run ended first."""
     proc = subprocess.Popen([sys.executable, "-m", "experiments.run", *map(str, args), "--out", str(out)],
                             cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    deadline = time.monotonic() + 120
+    deadline = time.monotonic() + 300  # a guard against a hang: a cold compile on a loaded machine takes minutes
     run_dir = None
     while time.monotonic() < deadline and proc.poll() is None:
         found = list(out.glob("*/metrics.json")) if out.exists() else []
