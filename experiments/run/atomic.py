@@ -52,12 +52,26 @@ def write_json(path: Path, obj: Any) -> None:
     write_text(path, json.dumps(obj, indent=2, allow_nan=False) + "\n")
 
 
+#: zlib level of the .npz files: 1, not ``np.savez_compressed``'s 6. On a trace of the generalist
+#: (86 MB of series, mostly spike rasters) level 6 took 5.0 s and gave 6.6 MB, level 1 1.0 s and
+#: 9.2 MB; a run rewrites its trace after each of its first trials (docs/performance.md).
+NPZ_LEVEL = 1
+
+
 def write_npz(path: Path, arrays: dict) -> None:
-    buf = io.BytesIO()
+    """An ``.npz`` of ``arrays`` as ``np.savez_compressed`` writes one (``np.load`` reads it the
+    same), compressed at :data:`NPZ_LEVEL`, written atomically."""
+    import zipfile
+
     import numpy as np
 
-    np.savez_compressed(buf, **arrays)
-    write_atomic(path, lambda f: f.write(buf.getvalue()))
+    def write(f) -> None:
+        with zipfile.ZipFile(f, "w", compression=zipfile.ZIP_DEFLATED, compresslevel=NPZ_LEVEL) as zf:
+            for key, value in arrays.items():
+                with zf.open(f"{key}.npy", "w", force_zip64=True) as member:
+                    np.lib.format.write_array(member, np.asanyarray(value), allow_pickle=False)
+
+    write_atomic(path, write)
 
 
 def write_figure(path: Path, fig, **savefig: Any) -> None:
