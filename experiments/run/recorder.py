@@ -324,7 +324,10 @@ class Recorder:
             "records_bytes": self._records_bytes,  # the finished trials' records: trials.jsonl up to here
             "trials": self._trials_done,
         }
-        self.run.write_resume(self.with_learner, state, self.last_state)
+        # a tensor the state holds twice (the SNN's learned matrix is both the network's and its
+        # own) written once: 149 MB instead of 200 for the generalist, every trial
+        learner = None if self.last_state is None else share_equal_tensors(self.last_state, {})
+        self.run.write_resume(self.with_learner, state, learner)
 
     # ---------------------------------------------------------------------------- the end
     def where(self) -> str:

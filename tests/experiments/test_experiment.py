@@ -171,6 +171,11 @@ def test_saved_states_keep_a_tensor_once_and_every_value(short_cfg, tmp_path, ca
     each = io.BytesIO()
     torch.save(_cloned(w), each)
     assert path.stat().st_size < 0.5 * each.getbuffer().nbytes
+    # the resume point holds the learned weights once too, and the same values as the last state
+    resume = torch.load(_only_run_dir(tmp_path) / "resume.pt", weights_only=True)["learner"]
+    assert torch.equal(resume["gr_pk_weights"], g["test_ff"])
+    twin = [v for v in resume["network"].values() if v.shape == g["train"].shape and torch.equal(v, g["train"])]
+    assert twin and twin[0].untyped_storage().data_ptr() == resume["gr_pk_weights"].untyped_storage().data_ptr()
 
 
 def test_the_memory_estimate_holds_the_saved_states_and_a_learned_tensor_per_learning_phase(short_cfg, tmp_path,
