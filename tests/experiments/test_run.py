@@ -21,6 +21,9 @@ SHIPPED = sorted((REPO / "configs").glob("*.yaml")) + sorted((REPO / "configs" /
 #: a task whose own model takes minutes even shortened (the generalist's 3,200-cell cerebellum): its
 #: end-to-end run is in the opt-in slow group, and the same task runs with the tuned model by default
 SLOW = {"generalize_mixed.yaml", "generalize.yaml"}  # (and generalize's 3.2 min of held-out tests, shortened)
+#: the main task: configs/ff_pd.yaml is it with the tuned model under another name (test_models checks
+#: that), and runs by default
+SLOW |= {"sine.yaml"}
 #: the tasks of several joints (MuJoCo): tests/experiments/test_joints_run.py runs one by default
 SLOW |= {p.name for p in (REPO / "configs" / "tasks").glob("*.yaml") if "kind: mujoco" in p.read_text()}
 END_TO_END = ([pytest.param(p, None, marks=pytest.mark.slow) if p.name in SLOW else (p, None) for p in SHIPPED]
