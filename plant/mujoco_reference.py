@@ -30,7 +30,6 @@ import functools
 import math
 
 import mujoco
-import numba
 import numpy as np
 
 from plant.errors import ParameterError
@@ -102,16 +101,16 @@ def _sines(traj: Trajectory, steps: int, dt_s: float) -> JointReference:
     return JointReference(*_read_only(q, v, a, None))
 
 
-@numba.njit(cache=True)
+# (NumPy, not numba: a 3 x J system costs microseconds either way, and numba's linear algebra
+# took about 20 s to compile, in every fresh environment's first validation of a tip task)
 def _solve(jac, rhs):
     """The least-squares (minimum-norm) ``x`` of ``jac x = rhs``: the normal equations where the
     hinges are at most three (full column rank away from a singular posture), else ``lstsq``."""
     if jac.shape[1] <= 3:
         return np.linalg.solve(jac.T @ jac, jac.T @ rhs)
-    return np.linalg.lstsq(jac, rhs)[0]
+    return np.linalg.lstsq(jac, rhs, rcond=None)[0]
 
 
-@numba.njit(cache=True)
 def _smallest_singular_value(jac):
     """The smallest of the site Jacobian's ``min(J, 3)`` singular values [m/rad]."""
     n = min(jac.shape[1], 3)
