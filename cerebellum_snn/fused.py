@@ -384,7 +384,7 @@ def apply_deferred_ltd(w, scal, ints, row_step, row_tr, ev_cols, ev_start):
     d_slow, d_fast, neg_nu1, lo, hi = scal[_D_SLOW], scal[_D_FAST], scal[_NEG_NU1], scal[_LO], scal[_HI]
     for i in range(w.shape[0]):
         if row_step[i] < n_steps:
-            _replay_row(i, n_steps, True, w, row_step, row_tr, ev_cols, ev_start, d_slow, d_fast, neg_nu1, lo, hi)
+            _replay_row(i, n_steps, np.bool_(True), w, row_step, row_tr, ev_cols, ev_start, d_slow, d_fast, neg_nu1, lo, hi)
     ints[_LOG_STEPS] = 0
     ints[_LOG_EVENTS] = 0
 
@@ -459,12 +459,14 @@ def network_kernel(mf_now, io_now, io_prev, pk_noise, dcn_noise, F, S, x_gr, x_p
     _one_to_one(x_dcn, S[o_pk:o_dcn], w_pk_dcn, dcn_noise[0], ints[_HAS_DCN_NOISE] != 0)
     # 2. LIFNodes.forward of GR, PK, DCN (MF and IO are Input layers: the caller sets them)
     dt = scal[_DT]
-    _lif(F, S, C, 0, x_gr, dt)
+    # (np.int64(0), np.bool_(...): a bare constant passed to a compiled callee, or a variable that
+    # starts as one, makes numba compile the callee once more for the constant's literal type)
+    _lif(F, S, C, np.int64(0), x_gr, dt)
     _lif(F, S, C, o_pk, x_pk, dt)
     _lif(F, S, C, o_dcn, x_dcn, dt)
     for i in range(mf_f.shape[0]):
         mf_f[i] = one if mf_now[0, i] else zero
-    gr_any = False
+    gr_any = np.bool_(False)
     for i in range(n_gr):
         if S[i]:
             gr_f[i] = one
@@ -484,7 +486,7 @@ def network_kernel(mf_now, io_now, io_prev, pk_noise, dcn_noise, F, S, x_gr, x_p
     hi = scal[_HI]
     clean = ints[_CLEAN] != 0
     do_ltp = ints[_DO_LTP] != 0
-    n_io = 0
+    n_io = np.int64(0)
     for j in range(n_pk):
         if io_now[0, j]:
             io_idx[n_io] = j
@@ -584,7 +586,7 @@ def _deferred_rule(S, w, traces, io_idx, n_io, ltd, do_ltp, gr_any, scal, ints, 
         # traces advanced, then the four rows' LTP and event-sum terms in one pass over the
         # columns (per weight and per column sum the same operations in the same order)
         rows = np.empty(4, dtype=np.int64)
-        i = 0
+        i = np.int64(0)
         while i < n_gr:
             k = 0
             while i < n_gr and k < 4:

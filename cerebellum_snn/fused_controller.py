@@ -152,8 +152,13 @@ def controller_kernel(q_d, v_d, q, v, err, ci, cd, rows, mf_buf, mf_pos, io_buf,
         return math.nan
     ci[_ENCODED] = 0
     # Input.forward (s = x) of MF and IO, in place
-    mf_layer_s[0, :] = net[0][0, :]
-    net[2][0, :] = net[1][0, :]
+    # (element loops, not ``a[0, :] = b[0, :]``: numba's slice assignment from an array compiles the
+    # string formatting of its shape-mismatch message, seconds of every fresh environment's first run)
+    mf_s, io_s, io_layer_s = net[0], net[1], net[2]
+    for i in range(mf_s.shape[1]):
+        mf_layer_s[0, i] = mf_s[0, i]
+    for i in range(io_s.shape[1]):
+        io_layer_s[0, i] = io_s[0, i]
     # the decoder
     S = net[6]
     o, half = ci[_O_DCN], ci[_HALF]

@@ -348,7 +348,8 @@ def tick_kernel(state, command_pa, p, dt, torque_n_m):
             vector_field(x, c1, c2, p, k1, torque_n_m)
             for j in range(N_ODE):
                 x[j] = x[j] + h * k1[j]
-    state[ODE_START:ODE_STOP] = x
+    for j in range(N_ODE):  # (not a slice assignment: see cerebellum_snn/fused_controller.py)
+        state[ODE_START + j] = x[j]
     state[S_CMD1] = c1
     state[S_CMD2] = c2
     state[S_TIME] += dt
