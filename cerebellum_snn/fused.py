@@ -384,7 +384,8 @@ def apply_deferred_ltd(w, scal, ints, row_step, row_tr, ev_cols, ev_start):
     d_slow, d_fast, neg_nu1, lo, hi = scal[_D_SLOW], scal[_D_FAST], scal[_NEG_NU1], scal[_LO], scal[_HI]
     for i in range(w.shape[0]):
         if row_step[i] < n_steps:
-            _replay_row(i, n_steps, np.bool_(True), w, row_step, row_tr, ev_cols, ev_start, d_slow, d_fast, neg_nu1, lo, hi)
+            _replay_row(i, n_steps, np.bool_(True), w, row_step, row_tr, ev_cols, ev_start, d_slow, d_fast, neg_nu1,
+                        lo, hi)
     ints[_LOG_STEPS] = 0
     ints[_LOG_EVENTS] = 0
 
