@@ -34,7 +34,7 @@ from cerebellum_snn.draws import DrawAhead, block_steps
 from cerebellum_snn.encoding import MossyFibreEncoder, OliveEncoder
 from cerebellum_snn.engines import FusedEngine, make_engine
 from cerebellum_snn.fused_controller import CompiledStep
-from cerebellum_snn.network import LAYER_NAMES, build_network
+from cerebellum_snn.network import LAYER_NAMES, build_network, learned_state_copy, load_network_state
 from cerebellum_snn.params import CerebellumParams, ParameterError
 from cerebellum_snn.runtime import RuntimeOptions
 
@@ -418,18 +418,21 @@ class CerebellarController:
         """Learned weights and everything needed to resume exactly.
 
         Keys: ``gr_pk_weights`` (the learned weights), ``network`` (BindsNET ``state_dict``:
-        all weights and neuron state), ``traces`` (the rule's, or None), ``decoder`` (filtered
-        rates), ``delays``, ``rng`` (generator states of the MF and IO encoders and of the
-        membrane noise) and ``mf_phase`` (the regular MF code's phases, or None). Only tensors, numbers and
-        strings, so ``torch.load(..., weights_only=True)`` reads it.
+        neuron state and weights, but not the fixed weights, which a controller built from the
+        same parameters has; its GR->PK entry is ``gr_pk_weights`` itself), ``traces`` (the
+        rule's, or None), ``decoder`` (filtered rates), ``delays``, ``rng`` (generator states of
+        the MF and IO encoders and of the membrane noise) and ``mf_phase`` (the regular MF code's
+        phases, or None). Only tensors, numbers and strings, so ``torch.load(...,
+        weights_only=True)`` reads it.
         """
         self.engine.flush()
         rule = self.parts.rule
         rng = self.random_state()
         phase = rng.pop("mf_phase")
+        learned, network = learned_state_copy(self.network, self.gr_pk_weights)
         return {
-            "gr_pk_weights": self.gr_pk_weights.detach().clone(),
-            "network": {k: v.detach().clone() for k, v in self.network.state_dict().items()},
+            "gr_pk_weights": learned,
+            "network": network,
             "traces": None if rule.traces is None else rule.traces.clone(),
             "decoder": torch.tensor(
                 [self.decoder.rate_agonist_hz, self.decoder.rate_antagonist_hz], dtype=torch.float64
@@ -451,7 +454,7 @@ class CerebellarController:
         if tuple(w.shape) != tuple(self.gr_pk_weights.shape):
             raise ValueError(f"gr_pk_weights has shape {tuple(w.shape)}, expected {tuple(self.gr_pk_weights.shape)}")
         if "network" in state:
-            self.network.load_state_dict(state["network"])
+            load_network_state(self.network, state["network"])
         self.gr_pk_weights.copy_(w)
         rule = self.parts.rule
         if state.get("traces") is not None:

@@ -39,7 +39,7 @@ from cerebellum_snn.encoding import MossyFibreEncoder, OliveEncoder, context_lab
 from cerebellum_snn.engines import FusedEngine, make_engine
 from cerebellum_snn.fused import network_kernel
 from cerebellum_snn.microcomplexes import MicrocomplexSizes, build_microcomplexes, joint_learning
-from cerebellum_snn.network import LAYER_NAMES
+from cerebellum_snn.network import LAYER_NAMES, learned_state_copy, load_network_state
 from cerebellum_snn.params import CerebellumParams, ParameterError
 from cerebellum_snn.runtime import RuntimeOptions
 
@@ -469,9 +469,10 @@ class MicrocomplexController:
         rule = self.parts.rule
         rng = self.random_state()
         phase = rng.pop("mf_phase")
+        learned, network = learned_state_copy(self.network, self.gr_pk_weights)
         return {
-            "gr_pk_weights": self.gr_pk_weights.detach().clone(),
-            "network": {k: v.detach().clone() for k, v in self.network.state_dict().items()},
+            "gr_pk_weights": learned,
+            "network": network,
             "traces": None if rule.traces is None else rule.traces.clone(),
             "decoder": torch.from_numpy(self.rates_hz.copy()),
             "delays": {"mf": (torch.from_numpy(self._mf_buf.copy()), int(self._mf_pos[0])),
@@ -487,7 +488,7 @@ class MicrocomplexController:
         if tuple(w.shape) != tuple(self.gr_pk_weights.shape):
             raise ValueError(f"gr_pk_weights has shape {tuple(w.shape)}, expected {tuple(self.gr_pk_weights.shape)}")
         if "network" in state:
-            self.network.load_state_dict(state["network"])
+            load_network_state(self.network, state["network"])
         self.gr_pk_weights.copy_(w)
         rule = self.parts.rule
         if state.get("traces") is not None:

@@ -68,7 +68,8 @@ from cerebellum_snn.params import CerebellumParams, LIFParams
 from cerebellum_snn.scaling import copy_pairs, grid_copies, mf_copies, sub_grids
 from cerebellum_snn.synapses import EventSumConnection
 
-__all__ = ["CerebellarNetwork", "build_network", "LAYER_NAMES", "mf_gr_weights", "partition_map", "sub_grid_labels"]
+__all__ = ["CerebellarNetwork", "build_network", "LAYER_NAMES", "learned_state_copy", "load_network_state",
+           "mf_gr_weights", "partition_map", "sub_grid_labels"]
 
 #: layer names in the order they are added to the network
 LAYER_NAMES = ("mf", "io", "gr", "pk", "dcn")
@@ -251,3 +252,40 @@ def build_network(params: CerebellumParams, dt_ms: float, generator: torch.Gener
     ):
         net.add_connection(conn, source=src, target=tgt)
     return CerebellarNetwork(net, mf, io, gr, pk, dcn, mf_gr, gr_pk, io_pk, mf_dcn, pk_dcn)
+
+
+def _fixed_weight_keys(network: Network) -> set[str]:
+    """The ``state_dict`` keys of the weights that no rule changes (the connections whose
+    ``update_rule`` is BindsNET's ``NoOp``): a network built from the same parameters has them."""
+    return {f"{src}_to_{tgt}.w" for (src, tgt), conn in network.connections.items()
+            if type(conn.update_rule).__name__ == "NoOp"}
+
+
+def learned_state_copy(network: Network, learned: torch.Tensor) -> tuple[torch.Tensor, dict]:
+    """A copy of the learned weights ``learned`` (a tensor of ``network``), and a copy of
+    ``network``'s ``state_dict`` without the fixed weights (:func:`_fixed_weight_keys`, which
+    :func:`load_network_state` keeps from the network it loads into) whose learned weights' entry
+    is that same copy. So a state holds what a run changes, once: for 4,000 GR x 3,200 PK the 51 MB
+    of learned weights, not also the 114 MB of the fixed ones (``torch.save`` writes a tensor that
+    appears twice once)."""
+    learned = learned.detach()
+    copy = learned.clone()
+    fixed = _fixed_weight_keys(network)
+    state = {}
+    for key, value in network.state_dict().items():
+        if key in fixed:
+            continue
+        same = value.data_ptr() == learned.data_ptr() and value.shape == learned.shape and value.dtype == learned.dtype
+        state[key] = copy if same else value.detach().clone()
+    return copy, state
+
+
+def load_network_state(network: Network, state: dict) -> None:
+    """Load a ``state_dict`` made by :func:`learned_state_copy` (or a whole one, as states saved
+    before it were) into ``network``, which keeps its own fixed weights where ``state`` has none:
+    BindsNET's strict loading, every other key required and every shape checked."""
+    missing = _fixed_weight_keys(network) - set(state)
+    if missing:
+        live = network.state_dict()
+        state = {**state, **{k: live[k] for k in missing}}
+    network.load_state_dict(state)

@@ -17,13 +17,14 @@ hundred MB), and takes the worst case where it cannot know (a series that does n
 - ``reference``: a smooth_random reference's peak search (:attr:`plant.Trajectory.peak_search_bytes`);
 - ``cerebellum``: the network's dense connection weights (float32) and neuron state, the
   temporaries of building it, and the saved states (the initial one, one per phase, the last
-  trial's). The states share the tensors they have in common
-  (:func:`experiments.run.recorder.share_equal_tensors`): the fixed weights are held once, the learned
-  GR->PK weights once for the initial state and once per phase that learns (a phase with
-  learning off ends where the one before it did), and only the small tensors (neuron state, rule
-  traces) once per phase. Beside those, the learner's state after the last trial, with a new one
-  being taken or its bytes twice while ``resume.pt`` is written (three whole states), and the
-  serialised bytes of ``weights.pt`` twice while it is written (buffer and copy).
+  trial's). A state holds no fixed weights (:func:`cerebellum_snn.network.learned_state_copy`: a
+  network built from the config has them), and the states share the tensors they have in common
+  (:func:`experiments.run.recorder.share_equal_tensors`): the learned GR->PK weights once for the
+  initial state and once per phase that learns (a phase with learning off ends where the one
+  before it did), and only the small tensors (neuron state, rule traces) once per phase. Beside
+  those, the learner's state after the last trial, with a new one being taken or its bytes twice
+  while ``resume.pt`` is written (three whole states), and the serialised bytes of ``weights.pt``
+  twice while it is written (buffer and copy).
 
 A sweep runs one run per worker: its peak is about ``--workers`` times one run's.
 
@@ -89,19 +90,19 @@ def memory_parts(cfg: Config) -> dict[str, tuple[int, str, str]]:
     parts["rasters"] = ((1 + 3 * kept_ff) * raster_steps * neurons, "recording.raster_window_s",
                         f"{raster_steps} ticks x {neurons} neurons in {kept_ff} kept trial(s)")
     # the dense float32 matrices: GR->PK (learned; a state's gr_pk_weights is the same tensor), then
-    # MF->GR, IO->PK, MF->DCN, PK->DCN (never learned)
+    # MF->GR, IO->PK, MF->DCN, PK->DCN (never learned: live, in no state)
     matrices = (sz.gr * sz.pk, n_mf * sz.gr, sz.io * sz.pk, n_mf * sz.dcn, sz.pk * sz.dcn)
     plastic, fixed = 4 * matrices[0], 4 * sum(matrices[1:])
     live = plastic + fixed + 32 * neurons
     dl = cfg.cerebellum.delays
     line = 8 * joints * (4 * round(dl.mf_delay_ms / cfg.dt_ms) + round(dl.io_delay_ms / cfg.dt_ms) + 2)  # delay lines
-    unshared = sum(4 * n for n in matrices if n < SHARE_MIN_NUMEL)  # too small to be shared: kept per state
+    unshared = 4 * matrices[0] if matrices[0] < SHARE_MIN_NUMEL else 0  # too small to be shared: kept per state
     small = 32 * neurons + 8 * (sz.gr + n_mf) + line + unshared  # per state: neurons, traces, delay lines
-    whole = 2 * plastic + fixed + small  # a state as taken: its gr_pk_weights not yet shared with the network's
+    whole = plastic + small  # a state as taken (its gr_pk_weights and the network's entry one copy)
     build = 12 * sz.gr * sz.pk + 6 * n_mf * sz.gr  # the initial weights' draw, the MF->GR map
     n_phases = len(cfg.phases)
     learned = 1 + sum(ph.learning for ph in cfg.phases)  # distinct GR->PK tensors: the initial, one a learning phase
-    saved = learned * plastic + fixed + (n_phases + 2) * small  # weights.pt's states, the last trial's included
+    saved = learned * plastic + (n_phases + 2) * small  # weights.pt's states, the last trial's included
     # held: the saved states and weights.pt's bytes twice while written (3 x saved), the last
     # trial's state beside a new one or serialised for resume.pt (3 x whole)
     parts["cerebellum"] = (live + build + 3 * saved + 3 * whole, "cerebellum.sizes",

@@ -77,7 +77,7 @@ def share_equal_tensors(state, pool: dict):
 
     same = pool.setdefault((tuple(state.shape), state.dtype), [])
     for kept in same:
-        if torch.equal(kept, state):
+        if kept is state or torch.equal(kept, state):
             return kept
     same.append(state)
     return state
@@ -324,10 +324,9 @@ class Recorder:
             "records_bytes": self._records_bytes,  # the finished trials' records: trials.jsonl up to here
             "trials": self._trials_done,
         }
-        # a tensor the state holds twice (the SNN's learned matrix is both the network's and its
-        # own) written once: 149 MB instead of 200 for the generalist, every trial
-        learner = None if self.last_state is None else share_equal_tensors(self.last_state, {})
-        self.run.write_resume(self.with_learner, state, learner)
+        # (the SNN's state holds its learned matrix once, under its own key and the network's:
+        # torch.save writes a tensor that appears twice once)
+        self.run.write_resume(self.with_learner, state, self.last_state)
 
     # ---------------------------------------------------------------------------- the end
     def where(self) -> str:

@@ -84,6 +84,34 @@ def test_state_dict_resumes_exactly_and_loads_weights_only(mf_code):
         c.load_state_dict({"gr_pk_weights": torch.zeros(3, 3)})
 
 
+
+def test_state_dict_holds_the_learned_weights_once_as_a_copy_and_no_fixed_weights():
+    ctrl = CerebellarController(CerebellumParams(), seed=0)
+    drive(ctrl, 200, error=0.7)
+    state = ctrl.state_dict()
+    w = state["gr_pk_weights"]
+    twins = [k for k, v in state["network"].items() if v is w]
+    assert len(twins) == 1  # the network's entry of the learned weights is the same copy
+    assert ctrl.network.state_dict()[twins[0]].data_ptr() == ctrl.gr_pk_weights.data_ptr()
+    assert w.data_ptr() != ctrl.gr_pk_weights.data_ptr()  # a copy, not the live tensor
+    before = w.clone()
+    drive(ctrl, 200, error=0.7, start=200)  # learning goes on in the live weights only
+    assert not torch.equal(ctrl.gr_pk_weights, before) and torch.equal(w, before)
+    live = {t.data_ptr() for t in ctrl.network.state_dict().values()}
+    assert not any(v.data_ptr() in live for v in state["network"].values())  # every entry a copy
+    # no weight of a connection without a rule (MF->GR, IO->PK, MF->DCN, PK->DCN): built alike
+    fixed = {k for k in ctrl.network.state_dict() if k.endswith(".w")} - set(twins)
+    assert len(fixed) == 4 and not fixed & set(state["network"])
+    buffer = iolib.BytesIO()
+    torch.save(state, buffer)  # the learned weights once, and the rest is small beside them
+    assert w.numel() * w.element_size() < buffer.getbuffer().nbytes < 1.5 * w.numel() * w.element_size() + 200_000
+    # a state that holds every weight (as saved before) loads too, and continues alike
+    whole = {**state, "network": {**{k: v.clone() for k, v in ctrl.network.state_dict().items()}, **state["network"]}}
+    a, b = (CerebellarController(CerebellumParams(), seed=5) for _ in range(2))
+    a.load_state_dict(state)
+    b.load_state_dict(whole)
+    assert np.array_equal(drive(a, 200, error=0.7, start=400), drive(b, 200, error=0.7, start=400))
+
 def test_delays_shift_the_encoder_inputs():
     p = CerebellumParams(delays=DelayParams(mf_delay_ms=3.0, io_delay_ms=2.0))
     # the staged step (engine bindsnet) calls the encoders, so that they can be watched; the

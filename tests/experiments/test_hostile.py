@@ -359,8 +359,10 @@ def test_6_every_float_field_is_finite_unless_it_says_otherwise():
 def test_6_memory_is_estimated_and_the_limit_can_be_raised():
     from experiments.config.memory import memory_parts
 
-    # the largest part's key is named: the main job's rasters (6 MB), its network without them
-    for sets, key in (([], "recording.raster_window_s"), (["recording.raster_window_s=0"], "cerebellum.sizes")):
+    # the largest part's key is named: the main job's rasters (6 MB); without them its series (43 kB
+    # a second: 3.2 MB) over its network; and a network of ten times the granule cells
+    for sets, key in (([], "recording.raster_window_s"), (["recording.raster_window_s=0"], "trajectory.duration_s"),
+                      (["recording.raster_window_s=0", "cerebellum.sizes.gr=1000"], "cerebellum.sizes")):
         with pytest.raises(ConfigError) as err:
             load_config(FF_PD, ["recording.max_memory_mb=2", *sets])
         (problem,) = err.value.problems

@@ -65,13 +65,18 @@ def test_the_defaults_are_the_paper_model():
 @pytest.mark.parametrize("task, model", list(itertools.product(TASKS, NAMED)),
                          ids=[f"{t.stem}-{m}" for t, m in itertools.product(TASKS, NAMED)])
 def test_every_task_composes_with_every_model(task, model):
+    sets = []
     if model == "generalist" and _yaml(task).get("plant", {}).get("kind") == "mujoco":
-        # a pair that does not make sense says so: one generalist per joint, every PK reading every
-        # joint's granule cells, is refused by the memory estimate before anything is built
-        with pytest.raises(ConfigError, match=r"cerebellum\.sizes: the run would need about .* GB of memory"):
-            load_config(task, model=str(CONFIGS / "models" / f"{model}.yaml"))
-        return
-    cfg = load_config(task, model=str(CONFIGS / "models" / f"{model}.yaml"))
+        # one generalist per joint, every PK reading every joint's granule cells: J^2 times its
+        # GR->PK weights. On seven joints one copy of them is 4 B x 28,000 x 22,400 = 2.5 GB, and a
+        # run holds several: refused by the memory estimate before anything is built; two joints
+        # run under a raised cap
+        if len(_yaml(task)["plant"]["mujoco"]["joints"]) > 2:
+            with pytest.raises(ConfigError, match=r"cerebellum\.sizes: the run would need about .* GB of memory"):
+                load_config(task, ["recording.max_memory_mb=8192"], model=str(CONFIGS / "models" / f"{model}.yaml"))
+            return
+        sets = ["recording.max_memory_mb=8192"]
+    cfg = load_config(task, sets, model=str(CONFIGS / "models" / f"{model}.yaml"))
     assert cfg.model_name == model and cfg.name == _yaml(task)["name"]
     task_cfg = load_config(task)
     for key in ("trajectory", "plant", "pd", "phases", "protocol", "disturbance", "seed"):
