@@ -59,6 +59,7 @@ import dataclasses
 
 import numpy as np
 import torch
+from bindsnet.learning import NoOp
 from bindsnet.network import Network
 from bindsnet.network.nodes import Input, LIFNodes
 from bindsnet.network.topology import Connection
@@ -258,7 +259,7 @@ def _fixed_weight_keys(network: Network) -> set[str]:
     """The ``state_dict`` keys of the weights that no rule changes (the connections whose
     ``update_rule`` is BindsNET's ``NoOp``): a network built from the same parameters has them."""
     return {f"{src}_to_{tgt}.w" for (src, tgt), conn in network.connections.items()
-            if type(conn.update_rule).__name__ == "NoOp"}
+            if isinstance(conn.update_rule, NoOp)}
 
 
 def learned_state_copy(network: Network, learned: torch.Tensor) -> tuple[torch.Tensor, dict]:

@@ -101,14 +101,14 @@ def _sines(traj: Trajectory, steps: int, dt_s: float) -> JointReference:
     return JointReference(*_read_only(q, v, a, None))
 
 
-# (NumPy, not numba: a 3 x J system costs microseconds either way, and numba's linear algebra
-# took about 20 s to compile, in every fresh environment's first validation of a tip task)
+# (NumPy, not numba: a 3 x J system costs microseconds either way, and numba's solve, lstsq and
+# eigvalsh took 20-36 s to compile, in every fresh environment's first validation of a tip task)
 def _solve(jac, rhs):
     """The least-squares (minimum-norm) ``x`` of ``jac x = rhs``: the normal equations where the
     hinges are at most three (full column rank away from a singular posture), else ``lstsq``."""
     if jac.shape[1] <= 3:
         return np.linalg.solve(jac.T @ jac, jac.T @ rhs)
-    return np.linalg.lstsq(jac, rhs, rcond=None)[0]
+    return np.linalg.lstsq(jac, rhs, rcond=-1)[0]  # (numba's default cut-off: machine precision)
 
 
 def _smallest_singular_value(jac):

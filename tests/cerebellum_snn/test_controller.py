@@ -84,7 +84,6 @@ def test_state_dict_resumes_exactly_and_loads_weights_only(mf_code):
         c.load_state_dict({"gr_pk_weights": torch.zeros(3, 3)})
 
 
-
 def test_state_dict_holds_the_learned_weights_once_as_a_copy_and_no_fixed_weights():
     ctrl = CerebellarController(CerebellumParams(), seed=0)
     drive(ctrl, 200, error=0.7)
@@ -111,6 +110,7 @@ def test_state_dict_holds_the_learned_weights_once_as_a_copy_and_no_fixed_weight
     a.load_state_dict(state)
     b.load_state_dict(whole)
     assert np.array_equal(drive(a, 200, error=0.7, start=400), drive(b, 200, error=0.7, start=400))
+
 
 def test_delays_shift_the_encoder_inputs():
     p = CerebellumParams(delays=DelayParams(mf_delay_ms=3.0, io_delay_ms=2.0))
