@@ -13,10 +13,11 @@ place). Every array must be C-contiguous (checked).
 
 from __future__ import annotations
 
-import numba
 import numpy as np
 from numba import types
+from numba.core import cgutils
 from numba.extending import intrinsic
+from numba.np.arrayobj import populate_array
 
 __all__ = ["address_table", "b_1d", "b_2d", "f32_1d", "f32_2d", "f64_1d", "f64_2d", "i32_1d", "i64_1d", "u8_1d",
            "u32_1d"]
@@ -39,60 +40,50 @@ def address_table(arrays: list) -> np.ndarray:
     return table
 
 
-@intrinsic
-def _voidptr(typingctx, addr):
-    """The integer ``addr`` as a ``void *``."""
-    def codegen(context, builder, signature, args):
-        return builder.inttoptr(args[0], context.get_value_type(types.voidptr))
+def _view(dtype, ndim: int, name: str):
+    """A compiled ``name(t, k)``: the C-contiguous ``ndim``-D array of ``dtype`` whose data address
+    and shape row ``k`` of the table ``t`` holds, a view without a memory-info record (as
+    ``numba.carray`` makes it). One intrinsic, not an inlined ``carray`` call: a kernel that makes
+    fifty arrays so is typed in a fraction of the time."""
+    array_type = types.Array(dtype, ndim, "C")
 
-    return types.voidptr(addr), codegen
+    def typer(typingctx, t, k):
+        if not (isinstance(t, types.Array) and t.dtype == types.int64 and t.ndim == 2 and isinstance(k, types.Integer)):
+            return None
 
+        def codegen(context, builder, signature, args):
+            t_type, k_type = signature.args
+            table = context.make_array(t_type)(context, builder, value=args[0])
+            row = context.cast(builder, args[1], k_type, types.intp)
+            shape = cgutils.unpack_tuple(builder, table.shape)
+            strides = cgutils.unpack_tuple(builder, table.strides)
 
-@numba.njit(cache=True, inline="always")
-def f32_1d(t, k):
-    return numba.carray(_voidptr(t[k, 0]), (t[k, 1],), np.float32)
+            def cell(column):
+                index = [row, context.get_constant(types.intp, column)]
+                return builder.load(cgutils.get_item_pointer2(context, builder, table.data, shape, strides,
+                                                              t_type.layout, index))
 
+            view = context.make_array(array_type)(context, builder)
+            itemsize = context.get_constant(types.intp, context.get_abi_sizeof(context.get_data_type(dtype)))
+            dims = [cell(1 + d) for d in range(ndim)]
+            steps = [itemsize] if ndim == 1 else [builder.mul(dims[1], itemsize), itemsize]
+            populate_array(view, data=builder.inttoptr(cell(0), view.data.type), shape=dims, strides=steps,
+                           itemsize=itemsize, meminfo=None)
+            return view._getvalue()  # noqa: SLF001 - numba's own way to hand a struct back (its extending docs)
 
-@numba.njit(cache=True, inline="always")
-def f32_2d(t, k):
-    return numba.carray(_voidptr(t[k, 0]), (t[k, 1], t[k, 2]), np.float32)
+        return array_type(t, k), codegen
 
-
-@numba.njit(cache=True, inline="always")
-def f64_1d(t, k):
-    return numba.carray(_voidptr(t[k, 0]), (t[k, 1],), np.float64)
-
-
-@numba.njit(cache=True, inline="always")
-def f64_2d(t, k):
-    return numba.carray(_voidptr(t[k, 0]), (t[k, 1], t[k, 2]), np.float64)
-
-
-@numba.njit(cache=True, inline="always")
-def i64_1d(t, k):
-    return numba.carray(_voidptr(t[k, 0]), (t[k, 1],), np.int64)
-
-
-@numba.njit(cache=True, inline="always")
-def i32_1d(t, k):
-    return numba.carray(_voidptr(t[k, 0]), (t[k, 1],), np.int32)
+    typer.__name__ = name
+    return intrinsic(typer)
 
 
-@numba.njit(cache=True, inline="always")
-def u32_1d(t, k):
-    return numba.carray(_voidptr(t[k, 0]), (t[k, 1],), np.uint32)
-
-
-@numba.njit(cache=True, inline="always")
-def u8_1d(t, k):
-    return numba.carray(_voidptr(t[k, 0]), (t[k, 1],), np.uint8)
-
-
-@numba.njit(cache=True, inline="always")
-def b_1d(t, k):
-    return numba.carray(_voidptr(t[k, 0]), (t[k, 1],), np.bool_)
-
-
-@numba.njit(cache=True, inline="always")
-def b_2d(t, k):
-    return numba.carray(_voidptr(t[k, 0]), (t[k, 1], t[k, 2]), np.bool_)
+f32_1d = _view(types.float32, 1, "f32_1d")
+f32_2d = _view(types.float32, 2, "f32_2d")
+f64_1d = _view(types.float64, 1, "f64_1d")
+f64_2d = _view(types.float64, 2, "f64_2d")
+i64_1d = _view(types.int64, 1, "i64_1d")
+i32_1d = _view(types.int32, 1, "i32_1d")
+u32_1d = _view(types.uint32, 1, "u32_1d")
+u8_1d = _view(types.uint8, 1, "u8_1d")
+b_1d = _view(types.boolean, 1, "b_1d")
+b_2d = _view(types.boolean, 2, "b_2d")

@@ -1,7 +1,7 @@
 """The controller's whole step as one compiled call: delays, encoders, noise, network, decoder.
 
 :class:`CompiledStep` is what :meth:`cerebellum_snn.controller.CerebellarController.step` runs
-when its engine is ``fused``: one numba function, :func:`controller_kernel`, does per step what
+when its engine is ``fused``: one numba function, :func:`controller_kernel_by_table`, does per step what
 the controller's three public stages do (``encode``, ``draw_noise`` + ``advance``, ``decode``),
 in the same order and with the same float64 / float32 operations, in place on the memory those
 stages use: the delay lines' ring buffers, the regular MF code's phases
@@ -48,7 +48,7 @@ from cerebellum_snn.addresses import (
 )
 from cerebellum_snn.fused import network_kernel
 
-__all__ = ["CompiledStep", "controller_kernel", "controller_kernel_by_table"]
+__all__ = ["CompiledStep", "controller_kernel_by_table"]
 
 #: ``ci`` slots: the step's status (``STATUS_*``), whether the inputs are encoded already, MF
 #: fibres per variable, regular MF code, push-pull IO code, noise on, the first DCN cell's index
@@ -129,12 +129,17 @@ def _encode(q_d, v_d, q, v, err, ci, cd, rows, mf_buf, mf_pos, io_buf, io_pos, m
 
 
 @numba.njit(cache=True)
-def controller_kernel(q_d, v_d, q, v, err, ci, cd, rows, mf_buf, mf_pos, io_buf, io_pos, mf_tab, mf_phase, mf_u,
-                      io_u, noise_z, noise_sigma, noise_mv, mf_layer_s, rates, net):
-    """One controller step; returns the command [Pa] (see ``ci[_STATUS]``: NaN unless done).
+def controller_kernel_by_table(q_d, v_d, q, v, err, t):
+    """One controller step on the arrays of the address table ``t`` (:mod:`cerebellum_snn.addresses`:
+    its first 16 arrays, then :func:`cerebellum_snn.fused.network_kernel`'s 37 arguments, whose first
+    two are this step's MF and IO spike buffers, written here, and third the IO layer's spikes);
+    returns the command [Pa] (see ``ci[_STATUS]``: NaN unless done).
 
-    ``net``: the arguments of :func:`cerebellum_snn.fused.network_kernel`, whose first two are
-    this step's MF and IO spike buffers (written here) and third the IO layer's spikes."""
+    (One function, the arrays made from the table where they are used: a tuple of the network's
+    arguments handed through a second compiled level cost seconds of every first compile.)"""
+    ci, cd, rows = i64_1d(t, 0), f64_1d(t, 1), i64_1d(t, 2)
+    io_u, mf_u, noise_z = f64_2d(t, 10), f64_2d(t, 9), f64_2d(t, 11)
+    mf_now, io_now = b_2d(t, 16), b_2d(t, 17)
     if not ci[_ENCODED]:
         if not math.isfinite(q_d + v_d + q + v + err):
             ci[_STATUS] = STATUS_NON_FINITE
@@ -143,24 +148,29 @@ def controller_kernel(q_d, v_d, q, v, err, ci, cd, rows, mf_buf, mf_pos, io_buf,
                 or (ci[_NOISE] and rows[_NOISE_ROW] >= noise_z.shape[0])):
             ci[_STATUS] = STATUS_DRAWS
             return math.nan
-        mf_now, io_now = net[0], net[1]
-        _encode(q_d, v_d, q, v, err, ci, cd, rows, mf_buf, mf_pos, io_buf, io_pos, mf_tab, mf_phase, mf_u, io_u,
-                noise_z, noise_sigma, noise_mv, mf_now, io_now)
+        _encode(q_d, v_d, q, v, err, ci, cd, rows, f64_2d(t, 3), i64_1d(t, 4), f64_2d(t, 5), i64_1d(t, 6),
+                f64_2d(t, 7), f64_1d(t, 8), mf_u, io_u, noise_z, f64_1d(t, 12), f32_2d(t, 13), mf_now, io_now)
         ci[_ENCODED] = 1
-    if not network_kernel(*net):
+    S = b_1d(t, 22)
+    if not network_kernel(mf_now, io_now, b_2d(t, 18), f32_2d(t, 19), f32_2d(t, 20), f32_2d(t, 21), S,
+                          f32_1d(t, 23), f32_1d(t, 24), f32_1d(t, 25), f32_2d(t, 26), f32_1d(t, 27), f32_1d(t, 28),
+                          f32_1d(t, 29), i64_1d(t, 30), f32_1d(t, 31), f32_1d(t, 32), f32_2d(t, 33), f32_2d(t, 34),
+                          i64_1d(t, 35), i64_1d(t, 36), f32_1d(t, 37), i64_1d(t, 38), f32_2d(t, 39), i64_1d(t, 40),
+                          t[41, 0], i32_1d(t, 42), f32_1d(t, 43), u8_1d(t, 44), f32_2d(t, 45), i64_1d(t, 46),
+                          f32_2d(t, 47), u32_1d(t, 48), i64_1d(t, 49), f64_1d(t, 50), u8_1d(t, 51), f64_1d(t, 52)):
         ci[_STATUS] = STATUS_MF_GR
         return math.nan
     ci[_ENCODED] = 0
     # Input.forward (s = x) of MF and IO, in place
     # (element loops, not ``a[0, :] = b[0, :]``: numba's slice assignment from an array compiles the
     # string formatting of its shape-mismatch message, seconds of every fresh environment's first run)
-    mf_s, io_s, io_layer_s = net[0], net[1], net[2]
-    for i in range(mf_s.shape[1]):
-        mf_layer_s[0, i] = mf_s[0, i]
-    for i in range(io_s.shape[1]):
-        io_layer_s[0, i] = io_s[0, i]
+    mf_layer_s, io_layer_s = b_2d(t, 14), b_2d(t, 18)
+    for i in range(mf_now.shape[1]):
+        mf_layer_s[0, i] = mf_now[0, i]
+    for i in range(io_now.shape[1]):
+        io_layer_s[0, i] = io_now[0, i]
     # the decoder
-    S = net[6]
+    rates = f64_1d(t, 15)
     o, half = ci[_O_DCN], ci[_HALF]
     n_ag = 0
     n_ant = 0
@@ -177,23 +187,8 @@ def controller_kernel(q_d, v_d, q, v, err, ci, cd, rows, mf_buf, mf_pos, io_buf,
     return cd[_GAIN] * (rates[0] - rates[1])
 
 
-#: the number of :func:`controller_kernel`'s array arguments before ``net``
+#: the number of the step's own arrays in the table, before the network kernel's arguments
 _N_OWN = 16
-
-
-@numba.njit(cache=True)
-def controller_kernel_by_table(q_d, v_d, q, v, err, t):
-    """:func:`controller_kernel` on the arrays of the address table ``t``
-    (:mod:`cerebellum_snn.addresses`): its 16 arrays, then the network kernel's 37 arguments."""
-    net = (b_2d(t, 16), b_2d(t, 17), b_2d(t, 18), f32_2d(t, 19), f32_2d(t, 20), f32_2d(t, 21), b_1d(t, 22),
-           f32_1d(t, 23), f32_1d(t, 24), f32_1d(t, 25), f32_2d(t, 26), f32_1d(t, 27), f32_1d(t, 28), f32_1d(t, 29),
-           i64_1d(t, 30), f32_1d(t, 31), f32_1d(t, 32), f32_2d(t, 33), f32_2d(t, 34), i64_1d(t, 35), i64_1d(t, 36),
-           f32_1d(t, 37), i64_1d(t, 38), f32_2d(t, 39), i64_1d(t, 40), t[41, 0], i32_1d(t, 42), f32_1d(t, 43),
-           u8_1d(t, 44), f32_2d(t, 45), i64_1d(t, 46), f32_2d(t, 47), u32_1d(t, 48), i64_1d(t, 49), f64_1d(t, 50),
-           u8_1d(t, 51), f64_1d(t, 52))
-    return controller_kernel(q_d, v_d, q, v, err, i64_1d(t, 0), f64_1d(t, 1), i64_1d(t, 2), f64_2d(t, 3), i64_1d(t, 4),
-                             f64_2d(t, 5), i64_1d(t, 6), f64_2d(t, 7), f64_1d(t, 8), f64_2d(t, 9), f64_2d(t, 10),
-                             f64_2d(t, 11), f64_1d(t, 12), f32_2d(t, 13), b_2d(t, 14), f64_1d(t, 15), net)
 
 
 class CompiledStep:
