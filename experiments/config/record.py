@@ -47,6 +47,9 @@ class Recording:
 
     raster_window_s: float = 1.0  #: [s] spike raster of every population, start of the trial
     trace_all_trials: bool = False  #: keep every trial's time series, not only each phase's last
+    #: draw the run's figures (``figures/*.png``) when it finishes; off for a sweep of many short
+    #: runs, whose figures cost more than their trials (a PNG is 0.3-1 s of matplotlib)
+    figures: bool = True
     #: [MB] a run whose estimated memory (its series, rasters, network and saved states,
     #: :mod:`experiments.config.memory`, checked by :func:`experiments.config.loader.config_from_dict`)
     #: exceeds this is refused before it starts; ``.inf``: no limit

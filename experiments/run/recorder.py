@@ -354,19 +354,20 @@ class Recorder:
             self.run.write_weights({**self.weights, LAST_TRIAL_KEY: last})
 
     def finish(self) -> dict:
-        """The figures, the final weights, then ``"status": "finished"``; returns the metrics."""
-        if self.cfg.multi_joint:  # per joint
-            from experiments.run import figures_joints as plots
-        else:
-            from experiments.run import figures as plots
-
+        """The figures (unless ``recording.figures`` is off), the final weights, then ``"status":
+        "finished"``; returns the metrics."""
         timing = self.timing()  # the simulation's, without the figures
         summary = protocol_summary(self.cfg, self.metrics)
         if summary is not None:
             self.metrics["protocol"] = summary
         if self._trace.pending():
             self._trace.whole(self.traces)
-        plots.make_all(self.cfg, self.run, self.metrics, self.traces, self.weights)
+        if self.cfg.recording.figures:  # (matplotlib imported only then)
+            if self.cfg.multi_joint:  # per joint
+                from experiments.run import figures_joints as plots
+            else:
+                from experiments.run import figures as plots
+            plots.make_all(self.cfg, self.run, self.metrics, self.traces, self.weights)
         if self.weights:
             self.run.write_weights(self.weights)  # without a stale last_trial entry
         self.metrics["status"] = "finished"

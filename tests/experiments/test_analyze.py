@@ -36,6 +36,7 @@ dt_ms: 1.0
 trajectory: {kind: sine, amplitude_deg: 20.0, frequency_hz: 2.0, duration_s: 1.0}
 pd: {kp: 2.5e+6, kd: 2.0e+4}
 cerebellum: {encoding: {mf_code: MF_CODE}}
+recording: {figures: false}
 phases:
   - {name: train,   controller: pd+ff, learning: true,  trials: 2}
   - {name: test_ff, controller: ff,    learning: false, trials: 1}

@@ -14,7 +14,7 @@ dt_ms: 1.0
 trajectory: {kind: sine, amplitude_deg: 20.0, frequency_hz: 1.0, duration_s: 1.0}
 pd: {kp: 2.5e+6, kd: 2.0e+4}
 cerebellum: {sizes: {gr: GR}, encoding: {mf_code: regular}}
-recording: {raster_window_s: 1.0}
+recording: {raster_window_s: 1.0, figures: false}
 phases:
   - {name: train,   controller: pd+ff, learning: true,  trials: 1}
 """

@@ -104,6 +104,21 @@ def test_a_failed_run_raises_run_failed_for_library_callers(short_cfg, tmp_path,
     assert json.loads((tmp_path / "metrics.json").read_text())["status"] == "failed"
 
 
+def test_recording_figures_off_is_the_same_run_without_its_figures(short_cfg, tmp_path, capsys):
+    """``recording.figures: false`` (the short config's) draws none; drawn, the run's numbers and
+    its other files are the same."""
+    status, _, err = _run([short_cfg, "--out", tmp_path / "off"], capsys)
+    assert status == 0, err
+    status, _, err = _run([short_cfg, "--out", tmp_path / "on", "--set", "recording.figures=true"], capsys)
+    assert status == 0, err
+    off, on = _only_run_dir(tmp_path / "off"), _only_run_dir(tmp_path / "on")
+    assert not (off / "figures").exists() or not any((off / "figures").iterdir())
+    assert {p.name for p in (on / "figures").iterdir()} == {"tracking.png", "learning_curve.png", "raster.png",
+                                                            "weights.png", "pressures_commands.png"}
+    _same_results(_metrics(off), _metrics(on))
+    assert sorted(p.name for p in off.iterdir()) == sorted(p.name for p in on.iterdir() if p.name != "figures")
+
+
 # ---------------------------------------------------------------------------- interruption
 @pytest.mark.slow  # the in-process SIGINT and the per-learner resumes cover it
 def test_sigterm_then_resume_gives_the_uninterrupted_metrics(short_cfg, tmp_path, capsys):

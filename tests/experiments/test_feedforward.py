@@ -30,7 +30,7 @@ trajectory: {{kind: sine, amplitude_deg: 20.0, frequency_hz: 1.0, duration_s: 0.
 pd: {{kp: 2.5e+6, kd: 2.0e+4}}
 teaching: {{signal: pd_output, pd_output_scale_pa: 1.0e+4}}
 feedforward: {ff}
-recording: {{raster_window_s: 0.1}}
+recording: {{raster_window_s: 0.1, figures: false}}
 phases:
   - {{name: pd_baseline, controller: pd,    learning: false, trials: 1}}
   - {{name: train,       controller: pd+ff, learning: true,  trials: 4}}
@@ -275,7 +275,7 @@ seed: 3
 trajectory: {{kind: sine, amplitude_deg: 20.0, frequency_hz: 1.0, duration_s: 0.5}}
 feedforward: {ff}
 context_signal: true
-recording: {{raster_window_s: 0.1}}
+recording: {{raster_window_s: 0.1, figures: false}}
 phases:
   - {{name: pd_baseline, controller: pd}}
   - {{name: train,       controller: pd+ff, learning: true, trials: 2}}

@@ -32,7 +32,7 @@ REPO = Path(__file__).resolve().parents[2]
 FF_PD = REPO / "configs" / "ff_pd.yaml"
 PD = REPO / "configs" / "tasks" / "sine.yaml"  # tune_pd runs PD alone on the task's reference
 #: the issue's S: one training trial, short trials
-S = ["--set", "phases.1.trials=1", "--set", "trajectory.duration_s=0.3"]
+S = ["--set", "phases.1.trials=1", "--set", "trajectory.duration_s=0.3", "--set", "recording.figures=false"]
 FIGURES = {"tracking.png", "learning_curve.png", "raster.png", "weights.png", "pressures_commands.png"}
 
 
@@ -248,7 +248,7 @@ def test_4_a_signal_among_the_figures_leaves_a_resumable_unfinished_run(tmp_path
 
     monkeypatch.setattr(atomic, "write_figure", write_figure)
     out = tmp_path / "runs"
-    status, err = _run([FF_PD, *S, "--out", out], capsys)
+    status, err = _run([FF_PD, *S, "--set", "recording.figures=true", "--out", out], capsys)
     assert status == 128 + signum, err
     run_dir = _only_run_dir(out)
     m = _metrics(run_dir)

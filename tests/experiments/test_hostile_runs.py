@@ -24,10 +24,11 @@ from experiments.run import command as run_cli
 REPO = Path(__file__).resolve().parents[2]
 ILC = REPO / "configs" / "models" / "ilc.yaml"
 TRAJ = {"kind": "sine", "amplitude_deg": 10.0, "frequency_hz": 2.0, "duration_s": 0.1}
-PD_TASK = {"name": "pd_task", "seed": 0, "trajectory": TRAJ,
+NO_FIGURES = {"figures": False}  # (most of a short run's time; these tests look at the other files)
+PD_TASK = {"name": "pd_task", "seed": 0, "trajectory": TRAJ, "recording": NO_FIGURES,
            "phases": [{"name": "pd_baseline", "controller": "pd", "trials": 2},
                       {"name": "pd_again", "controller": "pd", "trials": 2}]}
-ILC_TASK = {"name": "ilc_task", "seed": 0, "model": str(ILC), "trajectory": TRAJ,
+ILC_TASK = {"name": "ilc_task", "seed": 0, "model": str(ILC), "trajectory": TRAJ, "recording": NO_FIGURES,
             "phases": [{"name": "pd_baseline", "controller": "pd"},
                        {"name": "train", "controller": "pd+ff", "learning": True, "trials": 3},
                        {"name": "test", "controller": "pd+ff"}]}
@@ -118,7 +119,8 @@ def test_41_11_the_bytes_a_trial_writes_do_not_grow_with_the_trials_before_it(tm
     from experiments.run import experiment
 
     trials = 300
-    task = {**PD_TASK, "trajectory": {**TRAJ, "duration_s": 0.01}, "recording": {"trace_all_trials": trace_all},
+    task = {**PD_TASK, "trajectory": {**TRAJ, "duration_s": 0.01},
+            "recording": {**NO_FIGURES, "trace_all_trials": trace_all},
             "phases": [{"name": "many", "controller": "pd", "trials": trials}]}
     marks = []
     real = experiment.run_trial
@@ -186,7 +188,8 @@ def test_41_11_a_kill_while_series_wait_in_trace_d_resumes_with_every_series(tmp
     from experiments.run import trial_files
 
     monkeypatch.setattr(trial_files, "TRACE_WHOLE_EVERY", 2)
-    task = {**PD_TASK, "trajectory": {**TRAJ, "duration_s": 0.01}, "recording": {"trace_all_trials": True},
+    task = {**PD_TASK, "trajectory": {**TRAJ, "duration_s": 0.01},
+            "recording": {**NO_FIGURES, "trace_all_trials": True},
             "phases": [{"name": "many", "controller": "pd", "trials": 20}]}
     cfg = _write(tmp_path / "all.yaml", task)
     assert run_cli.main([str(cfg), "--out", str(tmp_path / "whole")]) == 0

@@ -20,7 +20,7 @@ dt_ms: 1.0
 trajectory: {kind: sine, amplitude_deg: 20.0, frequency_hz: 1.0, duration_s: 0.4}
 pd: {kp: 2.5e+6, kd: 2.0e+4}
 teaching: {signal: pd_output, pd_output_scale_pa: 1.0e+4}
-recording: {raster_window_s: 0.05, trace_all_trials: true}
+recording: {raster_window_s: 0.05, trace_all_trials: true, figures: false}
 """
 
 
@@ -93,7 +93,7 @@ phases:
   - {name: pd_step, controller: pd, disturbance: {kind: step, torque_n_m: -1.0, start_s: 0.1}}
 protocol: {kind: disturbance}
 """)
-    status, out, _ = _run([path, "--out", tmp_path / "runs"], capsys)
+    status, out, _ = _run([path, "--out", tmp_path / "runs", "--set", "recording.figures=true"], capsys)
     assert status == 0
     run_dir = _only_run_dir(tmp_path / "runs")
     tr = _traces(run_dir)
@@ -442,7 +442,7 @@ phases:
   - {name: on_1, controller: pd+ff, learning: true, trials: 2, plant: {arm: {payload_mass_kg: 0.125}}}
   - {name: off_1, controller: pd+ff, learning: true, trials: 2}
 """)
-    status, out, _ = _run([path, "--out", tmp_path / "runs"], capsys)
+    status, out, _ = _run([path, "--out", tmp_path / "runs", "--set", "recording.figures=true"], capsys)
     assert status == 0 and "protocol: alternation" in out and "switch cost" in out
     run_dir = _only_run_dir(tmp_path / "runs")
     m = _metrics(run_dir)

@@ -96,8 +96,8 @@ def test_a_finished_run_from_before_a_new_key_is_kept_if_the_sweep_leaves_the_ke
     assert json.loads((run_dir / "metrics.json").read_text())["status"] == "finished"
 
     text = path.read_text()
-    assert "phases.1.trials: 1}" in text
-    path.write_text(text.replace("phases.1.trials: 1}", "phases.1.trials: 1, "
-                                 "cerebellum.encoding.velocity_field_scale_rad_s: 0.3}"))
+    assert TINY_SET in text
+    new_key = ", cerebellum.encoding.velocity_field_scale_rad_s: 0.3}\n"
+    path.write_text(text.replace(TINY_SET, TINY_SET.rstrip()[:-1] + new_key))
     assert sweep_cli.main([str(path), "--out", str(tmp_path / "runs")]) == 2
     assert "differs in cerebellum.encoding.velocity_field_scale_rad_s" in capsys.readouterr().err

@@ -11,14 +11,15 @@ from experiments.run import command as run_cli
 
 REPO = Path(__file__).resolve().parents[2]
 
-#: a short ff_pd experiment: PD baseline, 3 learning trials, both tests
+#: a short ff_pd experiment: PD baseline, 3 learning trials, both tests; no figures (most of a
+#: short run's time; the tests of the figures turn them on)
 SHORT = """\
 name: short
 seed: 3
 dt_ms: 1.0
 trajectory: {kind: sine, amplitude_deg: 20.0, frequency_hz: 1.0, duration_s: 0.3}
 pd: {kp: 2.5e+6, kd: 2.0e+4}
-recording: {raster_window_s: 0.1}
+recording: {raster_window_s: 0.1, figures: false}
 phases:
   - {name: pd_baseline, controller: pd,    learning: false, trials: 1}
   - {name: train,       controller: pd+ff, learning: true,  trials: 3}

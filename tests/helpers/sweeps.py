@@ -7,8 +7,8 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[2]
 BASE = REPO / "configs" / "ff_pd.yaml"
-#: a few seconds per run: 0.3 s trials, one trial per phase
-TINY_SET = "set: {trajectory.duration_s: 0.3, phases.1.trials: 1}\n"
+#: a few seconds per run: 0.3 s trials, one trial per phase, no figures
+TINY_SET = "set: {trajectory.duration_s: 0.3, phases.1.trials: 1, recording.figures: false}\n"
 
 
 def write_sweep(folder: Path, body: str, name: str = "tiny") -> Path:
