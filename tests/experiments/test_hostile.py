@@ -172,9 +172,12 @@ def _alive(pid: int) -> bool:
 
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="PR_SET_PDEATHSIG and /proc are Linux's")
 def test_3_a_sweep_worker_dies_with_its_sigkilled_parent(tmp_path):
+    # PD alone: what a worker runs does not matter here, only that it is still running
+    task = tmp_path / "pd_long.yaml"
+    task.write_text("name: pd_long\ntrajectory: {kind: sine, amplitude_deg: 10.0, frequency_hz: 1.0, duration_s: 0.3}\n"
+                    "phases:\n  - {name: pd, controller: pd, trials: 200}\n")
     sweep = tmp_path / "long.yaml"
-    sweep.write_text(f"base: {FF_PD}\ngrid: {{pd.kp: [1.0e+6, 2.0e+6]}}\nseeds: [0]\n"
-                     "set: {trajectory.duration_s: 0.3, phases.1.trials: 200}\n")
+    sweep.write_text(f"base: {task}\ngrid: {{pd.kp: [1.0e+6, 2.0e+6]}}\nseeds: [0]\n")
     out = tmp_path / "runs"
     proc = subprocess.Popen(
         [sys.executable, "-m", "experiments.sweep", str(sweep), "--workers", "1", "--out", str(out)],

@@ -11,8 +11,6 @@ import errno
 import json
 import os
 import shutil
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -20,6 +18,7 @@ import pytest
 import yaml
 
 from experiments.run import command as run_cli
+from helpers.runs import Forked
 
 REPO = Path(__file__).resolve().parents[2]
 ILC = REPO / "configs" / "models" / "ilc.yaml"
@@ -145,21 +144,29 @@ def test_41_11_the_bytes_a_trial_writes_do_not_grow_with_the_trials_before_it(tm
         assert not (run_dir / "trace.d").exists()
 
 
-KILL = """\
-import os, sys
-from experiments.run import command as run_cli, trial_files
-trial_files.TRACE_WHOLE_EVERY = 2  # trace.d/ from the third kept trial
-from experiments.run.rundir import RunDir
-real = RunDir.write_resume
-calls = [0]
-def write_resume(self, *args, **kwargs):
-    calls[0] += 1
-    if calls[0] == int(sys.argv[1]):
-        os._exit(9)  # as SIGKILL would: no handler, nothing flushed but what was written
-    return real(self, *args, **kwargs)
-RunDir.write_resume = write_resume
-sys.exit(run_cli.main(sys.argv[2:]))
-"""
+def _killed_at(kill_at: int, cfg: Path, out: Path) -> Forked:
+    """The run of ``cfg`` in a process of its own that dies at its ``kill_at``-th resume point,
+    before writing it (``os._exit``, as SIGKILL would: no handler, nothing flushed but what was
+    written), with ``trace.d/`` from the third kept trial; ended."""
+    def run() -> int:
+        from experiments.run import trial_files
+        from experiments.run.rundir import RunDir
+
+        trial_files.TRACE_WHOLE_EVERY = 2
+        real, calls = RunDir.write_resume, [0]
+
+        def write_resume(self, *args, **kwargs):
+            calls[0] += 1
+            if calls[0] == kill_at:
+                os._exit(9)
+            return real(self, *args, **kwargs)
+
+        RunDir.write_resume = write_resume
+        return run_cli.main([str(cfg), "--out", str(out)])
+
+    proc = Forked(run)
+    proc.wait(timeout=300)
+    return proc
 
 
 @pytest.mark.parametrize("kill_at, torn", [(3, False), (4, True)], ids=["before-the-resume-point", "torn-record"])
@@ -167,8 +174,7 @@ def test_41_11_a_kill_between_a_trials_record_and_its_resume_point_resumes_ident
                                                                                        kill_at, torn):
     cfg, reference = finished["ilc"]
     out = tmp_path / "runs"
-    r = subprocess.run([sys.executable, "-c", KILL, str(kill_at), str(cfg), "--out", str(out)], cwd=REPO,
-                       capture_output=True, text=True, timeout=300)
+    r = _killed_at(kill_at, cfg, out)
     assert r.returncode == 9, r.stderr
     run_dir = _only_run_dir(out)
     if torn:  # a record cut short by the kill, after the last complete one
@@ -195,8 +201,7 @@ def test_41_11_a_kill_while_series_wait_in_trace_d_resumes_with_every_series(tmp
     assert run_cli.main([str(cfg), "--out", str(tmp_path / "whole")]) == 0
     reference = _only_run_dir(tmp_path / "whole")
     out = tmp_path / "runs"
-    r = subprocess.run([sys.executable, "-c", KILL, "8", str(cfg), "--out", str(out)], cwd=REPO,
-                       capture_output=True, text=True, timeout=300)
+    r = _killed_at(8, cfg, out)
     assert r.returncode == 9, r.stderr
     run_dir = _only_run_dir(out)
     assert any((run_dir / "trace.d").iterdir())  # series that only trace.d/ holds

@@ -1,10 +1,12 @@
 """Helpers shared by the tests of a run: a short config, the run command in-process, its files."""
 
 import json
+import os
 import signal
-import subprocess
 import sys
+import tempfile
 import time
+import traceback
 from pathlib import Path
 
 from experiments.run import command as run_cli
@@ -48,14 +50,65 @@ def _same_results(a: dict, b: dict) -> None:
     assert a["summary"] == b["summary"]
 
 
+class Forked:
+    """``fn()`` in a child process forked from this one: a process of its own (its own signals,
+    files and exit), which starts with this one's imports and compiled kernels instead of paying
+    for them again as ``python -m experiments.run`` would. The child's exit status is ``fn``'s
+    return value (an uncaught exception: 99, with its traceback in :attr:`stderr`).
+
+    The child's output goes to a file, not to this process's descriptors (a pytest-xdist worker
+    talks to its controller on them)."""
+
+    def __init__(self, fn) -> None:
+        self._out = tempfile.TemporaryFile()
+        self.pid = os.fork()
+        if self.pid == 0:  # the child: never returns to the caller
+            status = 99
+            try:
+                os.dup2(self._out.fileno(), 1)
+                os.dup2(self._out.fileno(), 2)
+                sys.stdout = sys.stderr = open(1, "w", closefd=False)
+                status = fn()
+            except BaseException:
+                traceback.print_exc()
+            finally:
+                sys.stdout.flush()
+                os._exit(status if isinstance(status, int) else 99)
+        self.returncode: int | None = None
+
+    def poll(self) -> int | None:
+        """The exit status if the child has ended (-N if signal N ended it), else None."""
+        if self.returncode is None:
+            pid, status = os.waitpid(self.pid, os.WNOHANG)
+            if pid:
+                self.returncode = os.waitstatus_to_exitcode(status)
+        return self.returncode
+
+    def wait(self, timeout: float) -> int:
+        """The exit status, waiting up to ``timeout`` seconds (then the child is killed)."""
+        deadline = time.monotonic() + timeout
+        while self.poll() is None:
+            if time.monotonic() > deadline:
+                os.kill(self.pid, signal.SIGKILL)
+                os.waitpid(self.pid, 0)
+                raise TimeoutError(f"the child process {self.pid} ran longer than {timeout} s")
+            time.sleep(0.005)
+        return self.returncode
+
+    @property
+    def stderr(self) -> str:
+        """What the child wrote (its stdout and stderr together)."""
+        self._out.seek(0)
+        return self._out.read().decode(errors="replace")
+
+
 def sigterm_after_first_training_trial(args: list, out: Path, poll_s: float = 0.01):
-    """Start ``python -m experiments.run ARGS --out OUT`` in its own process and send it SIGTERM
-    as soon as its ``metrics.json`` shows a finished ``train`` trial.
+    """Start the run command on ``ARGS --out OUT`` in a process of its own (:class:`Forked`) and
+    send it SIGTERM as soon as its ``metrics.json`` shows a finished ``train`` trial.
 
     Returns ``(returncode, stderr, run_dir)``; ``run_dir`` is None if the run ended first."""
-    proc = subprocess.Popen([sys.executable, "-m", "experiments.run", *map(str, args), "--out", str(out)],
-                            cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    deadline = time.monotonic() + 300  # a guard against a hang: a cold compile on a loaded machine takes minutes
+    proc = Forked(lambda: run_cli.main([*map(str, args), "--out", str(out)]))
+    deadline = time.monotonic() + 300  # a guard against a hang, not a timing
     run_dir = None
     while time.monotonic() < deadline and proc.poll() is None:
         found = list(out.glob("*/metrics.json")) if out.exists() else []
@@ -66,8 +119,8 @@ def sigterm_after_first_training_trial(args: list, out: Path, poll_s: float = 0.
                 m = {}
             if len(m.get("phases", {}).get("train", {}).get("rmse_deg", [])) >= 1:
                 run_dir = found[0].parent
-                proc.send_signal(signal.SIGTERM)
+                os.kill(proc.pid, signal.SIGTERM)
                 break
         time.sleep(poll_s)
-    _, stderr = proc.communicate(timeout=60)
-    return proc.returncode, stderr, run_dir
+    proc.wait(timeout=60)
+    return proc.returncode, proc.stderr, run_dir
