@@ -55,7 +55,8 @@ def tracking(cfg: Config, traces: dict, joint: int, hinge: str, path) -> None:
     axes[1].set_title(f"{hinge}: (b) {name} feed-forward alone")
     axes[1].set_xlabel("time in trial [s]")
     for ax in axes:
-        ax.legend(loc="upper right", fontsize=8)
+        if ax.get_legend_handles_labels()[0]:  # (a run without that controller leaves a panel empty)
+            ax.legend(loc="upper right", fontsize=8)
     save_figure(fig, path)
 
 

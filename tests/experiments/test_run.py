@@ -103,6 +103,24 @@ def test_shipped_config_runs_end_to_end(path, model, tmp_path, capsys, monkeypat
         assert "learning_curve.png" in figures
 
 
+def test_a_run_of_learning_phases_only_draws_its_figures_without_a_warning(tmp_path, capsys):
+    """No learning-off phase: the tracking figure has no trial to draw, and its empty panels get no
+    legend (matplotlib warns on an empty one)."""
+    import warnings
+
+    ilc = Path(__file__).resolve().parents[2] / "configs" / "models" / "ilc.yaml"
+    cfg = tmp_path / "train.yaml"
+    cfg.write_text(f"name: train\nmodel: {ilc}\n"
+                   "trajectory: {kind: sine, amplitude_deg: 10.0, frequency_hz: 1.0, duration_s: 0.2}\n"
+                   "phases:\n  - {name: train, controller: pd+ff, learning: true, trials: 2}\n")
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        status, _, err = _run([cfg, "--out", tmp_path / "runs"], capsys)
+    assert status == 0, err
+    (run_dir,) = (tmp_path / "runs").iterdir()
+    assert {"tracking.png", "learning_curve.png"} <= {p.name for p in (run_dir / "figures").iterdir()}
+
+
 def test_bad_config_exits_2_without_a_run_directory(tmp_path, capsys):
     bad = tmp_path / "bad.yaml"
     bad.write_text("name: x\npd: {kp: -1}\ntrajectory: {amplitude_deg: 1, duraton_s: 2}\n")
