@@ -15,7 +15,10 @@ command is the one-joint decoder (:class:`cerebellum_snn.decoding.DcnDecoder`) o
 The encoders and the decoder are one compiled call each (:func:`encode_joints`,
 :func:`decode_joints`), making the staged encoders' and decoder's float64 operations in their
 order; the network step is the engine's own ``step`` (any engine: ``fused``, ``bindsnet``,
-``network_run``), so the fused kernel steps the joints' network as it steps one joint's.
+``network_run``), so the fused kernel steps the joints' network as it steps one joint's. With
+``fused`` the three are one compiled call on a table of addresses (:func:`step_by_table`, as the
+one-joint controller's :mod:`cerebellum_snn.fused_controller`): the same functions, called from
+compiled code.
 
 One seed becomes the one-joint controller's four streams (``SeedSequence(seed).spawn(4)``: MF
 draws, IO draws, initial weights, membrane noise), each drawing the whole layer's values where
@@ -32,6 +35,19 @@ import numba
 import numpy as np
 import torch
 
+from cerebellum_snn.addresses import (
+    address_table,
+    b_1d,
+    b_2d,
+    f32_1d,
+    f32_2d,
+    f64_1d,
+    f64_2d,
+    i32_1d,
+    i64_1d,
+    u8_1d,
+    u32_1d,
+)
 from cerebellum_snn.construction import controller_problems, delay_steps
 from cerebellum_snn.decoding import DcnDecoder
 from cerebellum_snn.draws import DrawAhead
@@ -43,7 +59,7 @@ from cerebellum_snn.network import LAYER_NAMES, learned_state_copy, load_network
 from cerebellum_snn.params import CerebellumParams, ParameterError
 from cerebellum_snn.runtime import RuntimeOptions
 
-__all__ = ["MicrocomplexController", "decode_joints", "encode_joints"]
+__all__ = ["MicrocomplexController", "decode_joints", "encode_joints", "step_by_table"]
 
 #: ``flags`` slots: MF fibres per variable, regular MF code, push-pull olive, noise on, olive
 #: cells per joint, joints
@@ -53,8 +69,12 @@ _MF_ROW, _IO_ROW, _NOISE_ROW = range(3)
 #: ``consts`` slots: MF p_base, p_span, olive p0, p_span, the context label
 _MF_BASE, _MF_SPAN, _IO_P0, _IO_SPAN, _CONTEXT = range(5)
 #: :func:`encode_joints`' results: done; an input was not finite (nothing changed); a block of
-#: draws is used up (nothing changed)
-STATUS_OK, STATUS_NON_FINITE, STATUS_DRAWS = 0, 1, 2
+#: draws is used up (nothing changed); and :func:`step_by_table`'s: MF->GR's product is wanted
+#: (encoded, network not stepped)
+STATUS_OK, STATUS_NON_FINITE, STATUS_DRAWS, STATUS_MF_GR = 0, 1, 2, 3
+#: :func:`step_by_table`'s table: its own arrays, then the network kernel's arguments from row
+#: ``_NET`` on (``engine.begin_step``'s, the first two this step's MF and IO spikes)
+_NET = 24
 
 
 @numba.njit(cache=True)
@@ -163,6 +183,46 @@ def decode_joints(dcn, rates, half, alpha, to_hz, gain, out):
         rates[j, 0] = ag + alpha * (n_ag * to_hz - ag)
         rates[j, 1] = ant + alpha * (n_ant * to_hz - ant)
         out[j] = gain * (rates[j, 0] - rates[j, 1])
+
+
+@numba.njit(cache=True)
+def step_by_table(q_d, v_d, q, v, e, t):
+    """One whole step of the fused engine in one call: :func:`encode_joints`, the network kernel
+    (:func:`cerebellum_snn.fused.network_kernel`), the input layers' spikes and
+    :func:`decode_joints`, on the arrays of the address table ``t``
+    (:mod:`cerebellum_snn.addresses`, rows as :meth:`MicrocomplexController._table_arrays` lists
+    them); the status (``STATUS_*``). ``t[0]``'s first entry says whether this step's inputs are
+    encoded already (a step that returned for MF->GR's product or a refill goes on from there)."""
+    encoded = i64_1d(t, 0)
+    mf_now, io_now = b_2d(t, _NET), b_2d(t, _NET + 1)
+    if encoded[0] == 0:
+        status = encode_joints(q_d, v_d, q, v, e, i64_1d(t, 1), f64_1d(t, 2), i64_1d(t, 3), f64_2d(t, 4),
+                               i64_1d(t, 5), f64_2d(t, 6), i64_1d(t, 7), f64_2d(t, 8), i64_1d(t, 9), f64_1d(t, 10),
+                               f64_2d(t, 11), f64_2d(t, 12), f64_2d(t, 13), f64_1d(t, 14), f32_2d(t, 15),
+                               f64_1d(t, 16), f64_1d(t, 17), mf_now, io_now)
+        if status != STATUS_OK:
+            return status
+        encoded[0] = 1
+    S = b_1d(t, 30)
+    # (the call written out from the table as the one-joint kernel writes it, rows _NET + 0..36: a
+    # compiled helper shared by both cost each fresh environment's first run about 3 s more)
+    if not network_kernel(mf_now, io_now, b_2d(t, 26), f32_2d(t, 27), f32_2d(t, 28), f32_2d(t, 29), S,
+                          f32_1d(t, 31), f32_1d(t, 32), f32_1d(t, 33), f32_2d(t, 34), f32_1d(t, 35), f32_1d(t, 36),
+                          f32_1d(t, 37), i64_1d(t, 38), f32_1d(t, 39), f32_1d(t, 40), f32_2d(t, 41), f32_2d(t, 42),
+                          i64_1d(t, 43), i64_1d(t, 44), f32_1d(t, 45), i64_1d(t, 46), f32_2d(t, 47), i64_1d(t, 48),
+                          t[49, 0], i32_1d(t, 50), f32_1d(t, 51), u8_1d(t, 52), f32_2d(t, 53), i64_1d(t, 54),
+                          f32_2d(t, 55), u32_1d(t, 56), i64_1d(t, 57), f64_1d(t, 58), u8_1d(t, 59), f64_1d(t, 60)):
+        return STATUS_MF_GR
+    encoded[0] = 0
+    # Input.forward (s = x) of MF and IO, in place (element loops: see fused_controller)
+    mf_s, io_s = b_2d(t, 18), b_2d(t, 19)
+    for i in range(mf_now.shape[1]):
+        mf_s[0, i] = mf_now[0, i]
+    for i in range(io_now.shape[1]):
+        io_s[0, i] = io_now[0, i]
+    dec, at = f64_1d(t, 22), i64_1d(t, 23)
+    decode_joints(S[at[0]:], f64_2d(t, 20), at[1], dec[0], dec[1], dec[2], f64_1d(t, 21))
+    return STATUS_OK
 
 
 class MicrocomplexController:
@@ -293,6 +353,12 @@ class MicrocomplexController:
                           self._ed, self._mf_now, self._io_now)
         d = self._decoder
         self._decoding = (self.rates_hz, size.half, d.alpha, d.hz_per_spike, d.gain_pa_per_hz, self._command)
+        # the fused engine's whole step as one call (step_by_table) on a table of these arrays and
+        # the engine's, made again whenever the engine hands other arrays
+        self._encoded = np.zeros(1, dtype=np.int64)
+        self._dec_f = np.array([d.alpha, d.hz_per_spike, d.gain_pa_per_hz])
+        self._net: tuple | None = None
+        self._table = np.zeros((0, 3), dtype=np.int64)
         self.use_engine(runtime.engine)
         self.reset()
 
@@ -386,6 +452,8 @@ class MicrocomplexController:
         """
         q_d, v_d = desired
         q, v = measured
+        if self._fused:
+            return self._fused_step(q_d, v_d, q, v, teaching_error, desired, measured)
         status = encode_joints(q_d, v_d, q, v, teaching_error, *self._encoding)
         while status == STATUS_DRAWS:
             for draws in self._draws.values():
@@ -395,22 +463,51 @@ class MicrocomplexController:
         if status == STATUS_NON_FINITE:
             raise ValueError(f"non-finite cerebellum input: desired={desired}, measured={measured}, "
                              f"teaching_error={teaching_error}")
-        engine = self.engine
-        if self._fused:  # the engine's step in its three parts, on this controller's own arrays
-            net = engine.begin_step(self._mf_now, self._io_now, *self._noise_np)
-            if not network_kernel(*net):
-                engine.mf_gr_product()
-                network_kernel(*net)
-            mf_s, io_s = engine.input_layer_spikes()  # Input.forward (s = x), in place
-            np.copyto(mf_s, self._mf_now)
-            np.copyto(io_s, self._io_now)
-            engine.end_step()
-        else:  # (BindsNET's Input layers keep the tensors they are given as their spikes: new ones)
-            engine.step(self._mf_t.clone(), self._io_t.clone(), *self._noise)
+        engine = self.engine  # (BindsNET's Input layers keep the tensors they are given as their spikes: new ones)
+        engine.step(self._mf_t.clone(), self._io_t.clone(), *self._noise)
         gr, pk, dcn = engine.spikes()
         self.last_spikes = {"mf": self._mf_now[0], "io": self._io_now[0], "gr": gr, "pk": pk, "dcn": dcn}
         decode_joints(dcn, *self._decoding)
         return self._command
+
+    def _fused_step(self, q_d, v_d, q, v, teaching_error, desired, measured) -> np.ndarray:
+        """:meth:`step` with the fused engine: the engine's step in its three parts
+        (``begin_step``, the kernel, ``end_step``), the kernel run by :func:`step_by_table` with
+        the encoders and decoders on this controller's own arrays."""
+        engine = self.engine
+        net = engine.begin_step(self._mf_now, self._io_now, *self._noise_np)
+        if net is not self._net:  # (an array was replaced: a new table; the old arrays are let go)
+            self._table = address_table(self._table_arrays(net))
+            self._net = net
+            gr, pk, dcn = engine.spikes()
+            self._spikes = {"mf": self._mf_now[0], "io": self._io_now[0], "gr": gr, "pk": pk, "dcn": dcn}
+        status = step_by_table(q_d, v_d, q, v, teaching_error, self._table)
+        while status != STATUS_OK:
+            if status == STATUS_NON_FINITE:
+                raise ValueError(f"non-finite cerebellum input: desired={desired}, measured={measured}, "
+                                 f"teaching_error={teaching_error}")
+            if status == STATUS_DRAWS:
+                for draws in self._draws.values():
+                    if draws is not None and draws.row >= draws.block.shape[0]:
+                        draws.refill()  # (in place: the same block array)
+            else:  # STATUS_MF_GR (no BLAS in the kernel)
+                engine.mf_gr_product()
+            status = step_by_table(q_d, v_d, q, v, teaching_error, self._table)
+        engine.end_step()
+        self.last_spikes = self._spikes
+        return self._command
+
+    def _table_arrays(self, net: tuple) -> list:
+        """The rows of :func:`step_by_table`'s table: the encoders' arrays (``encode_joints``'
+        arguments after the inputs), the input layers' spikes, the decoders' arrays, then from
+        row ``_NET`` the network kernel's arguments ``net``."""
+        mf_s, io_s = self.engine.input_layer_spikes()
+        gr, pk, _ = self.engine.spikes()
+        rows = [self._encoded, *self._encoding[:17], mf_s, io_s, self.rates_hz, self._command, self._dec_f,
+                np.array([gr.size + pk.size, self.sizes.half], dtype=np.int64)]
+        assert len(rows) == _NET
+        self._dec_i = rows[-1]  # (kept alive: the table holds no references)
+        return [*rows, *net]
 
     def _block(self, name: str) -> np.ndarray:
         draws = self._draws[name]

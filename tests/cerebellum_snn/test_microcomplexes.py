@@ -59,6 +59,24 @@ def test_one_joint_is_the_one_joint_controller(code, engine):
     assert any(np.any(one.last_spikes[n]) for n in ("gr", "pk", "dcn"))
 
 
+def test_two_joints_fused_are_bindsnets_step_for_step():
+    """The fused engine's one compiled call a step (step_by_table) against BindsNET's own step, two
+    joints, learning on: every command, spike and weight."""
+    fused = MicrocomplexController(TUNED, 2, seed=4, runtime=RuntimeOptions(engine="fused"))
+    ref = MicrocomplexController(TUNED, 2, seed=4, runtime=RuntimeOptions(engine="bindsnet"))
+    fused.learning = ref.learning = True
+    for k in range(400):
+        (qd, vd), (q, v), e = _inputs(k)
+        desired, measured = (np.array([qd, -vd]), np.array([vd, qd])), (np.array([q, -v]), np.array([v, q]))
+        errors = np.array([e, -0.5 * e])
+        u = fused.step(desired, measured, errors).copy()
+        assert np.array_equal(u, ref.step(desired, measured, errors)), k
+        for name in ref.last_spikes:
+            assert np.array_equal(fused.last_spikes[name], ref.last_spikes[name]), (k, name)
+    assert torch.equal(fused.gr_pk_weights, ref.gr_pk_weights)
+    assert not torch.equal(fused.gr_pk_weights, MicrocomplexController(TUNED, 2, seed=4).gr_pk_weights)  # it learned
+
+
 def test_the_network_of_two_microcomplexes():
     p = TUNED
     cn = build_microcomplexes(p, 2, 1.0, torch.Generator().manual_seed(0))
