@@ -73,6 +73,12 @@ class DrawAhead:
         self._fill(self.block)
         self.row = 0
 
+    def refill_if_used_up(self) -> None:
+        """:meth:`refill` if :attr:`row` reached the block's end, else nothing (a compiled step
+        that found some stream's block used up asks every stream)."""
+        if self.row >= self.block.shape[0]:
+            self.refill()
+
     def _fill(self, out: np.ndarray) -> None:
         if self.kind == "random":
             self.rng.random(out=out)

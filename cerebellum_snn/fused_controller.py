@@ -265,8 +265,7 @@ class CompiledStep:
                                  f"teaching_error={err}")
             if status == STATUS_DRAWS:
                 for d in self._draws:
-                    if d.row >= d.block.shape[0]:
-                        d.refill()
+                    d.refill_if_used_up()
             else:  # STATUS_MF_GR (no BLAS in the kernel)
                 engine.mf_gr_product()
             u = controller_kernel_by_table(q_d, v_d, q, v, err, self._table)

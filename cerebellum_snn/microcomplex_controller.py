@@ -225,6 +225,11 @@ def step_by_table(q_d, v_d, q, v, e, t):
     return STATUS_OK
 
 
+def _non_finite(desired, measured, teaching_error) -> ValueError:
+    return ValueError(f"non-finite cerebellum input: desired={desired}, measured={measured}, "
+                      f"teaching_error={teaching_error}")
+
+
 class MicrocomplexController:
     """A BindsNET cerebellum of one microcomplex per joint as a feed-forward controller.
 
@@ -357,6 +362,8 @@ class MicrocomplexController:
         # the engine's, made again whenever the engine hands other arrays
         self._encoded = np.zeros(1, dtype=np.int64)
         self._dec_f = np.array([d.alpha, d.hz_per_spike, d.gain_pa_per_hz])
+        # the first DCN cell's index in the engine's spikes (GR, PK, DCN concatenated), DCN half
+        self._dec_i = np.array([joints * (size.gr + size.pk), size.half], dtype=np.int64)
         self._net: tuple | None = None
         self._table = np.zeros((0, 3), dtype=np.int64)
         self.use_engine(runtime.engine)
@@ -450,19 +457,16 @@ class MicrocomplexController:
         ValueError
             If an input is not finite.
         """
+        if self._fused:
+            return self._fused_step(desired, measured, teaching_error)
         q_d, v_d = desired
         q, v = measured
-        if self._fused:
-            return self._fused_step(q_d, v_d, q, v, teaching_error, desired, measured)
         status = encode_joints(q_d, v_d, q, v, teaching_error, *self._encoding)
         while status == STATUS_DRAWS:
-            for draws in self._draws.values():
-                if draws is not None and draws.row >= draws.block.shape[0]:
-                    draws.refill()  # (in place: the same block array)
+            self._refill_used_up()
             status = encode_joints(q_d, v_d, q, v, teaching_error, *self._encoding)
         if status == STATUS_NON_FINITE:
-            raise ValueError(f"non-finite cerebellum input: desired={desired}, measured={measured}, "
-                             f"teaching_error={teaching_error}")
+            raise _non_finite(desired, measured, teaching_error)
         engine = self.engine  # (BindsNET's Input layers keep the tensors they are given as their spikes: new ones)
         engine.step(self._mf_t.clone(), self._io_t.clone(), *self._noise)
         gr, pk, dcn = engine.spikes()
@@ -470,10 +474,11 @@ class MicrocomplexController:
         decode_joints(dcn, *self._decoding)
         return self._command
 
-    def _fused_step(self, q_d, v_d, q, v, teaching_error, desired, measured) -> np.ndarray:
+    def _fused_step(self, desired, measured, teaching_error) -> np.ndarray:
         """:meth:`step` with the fused engine: the engine's step in its three parts
         (``begin_step``, the kernel, ``end_step``), the kernel run by :func:`step_by_table` with
         the encoders and decoders on this controller's own arrays."""
+        (q_d, v_d), (q, v) = desired, measured
         engine = self.engine
         net = engine.begin_step(self._mf_now, self._io_now, *self._noise_np)
         if net is not self._net:  # (an array was replaced: a new table; the old arrays are let go)
@@ -484,12 +489,9 @@ class MicrocomplexController:
         status = step_by_table(q_d, v_d, q, v, teaching_error, self._table)
         while status != STATUS_OK:
             if status == STATUS_NON_FINITE:
-                raise ValueError(f"non-finite cerebellum input: desired={desired}, measured={measured}, "
-                                 f"teaching_error={teaching_error}")
+                raise _non_finite(desired, measured, teaching_error)
             if status == STATUS_DRAWS:
-                for draws in self._draws.values():
-                    if draws is not None and draws.row >= draws.block.shape[0]:
-                        draws.refill()  # (in place: the same block array)
+                self._refill_used_up()
             else:  # STATUS_MF_GR (no BLAS in the kernel)
                 engine.mf_gr_product()
             status = step_by_table(q_d, v_d, q, v, teaching_error, self._table)
@@ -502,12 +504,17 @@ class MicrocomplexController:
         arguments after the inputs), the input layers' spikes, the decoders' arrays, then from
         row ``_NET`` the network kernel's arguments ``net``."""
         mf_s, io_s = self.engine.input_layer_spikes()
-        gr, pk, _ = self.engine.spikes()
         rows = [self._encoded, *self._encoding[:17], mf_s, io_s, self.rates_hz, self._command, self._dec_f,
-                np.array([gr.size + pk.size, self.sizes.half], dtype=np.int64)]
+                self._dec_i]
         assert len(rows) == _NET
-        self._dec_i = rows[-1]  # (kept alive: the table holds no references)
         return [*rows, *net]
+
+    def _refill_used_up(self) -> None:
+        """Draw a new block for each stream whose block of draws is used up (in place: the same
+        block arrays, which the encoders' arguments and the table hold)."""
+        for draws in self._draws.values():
+            if draws is not None:
+                draws.refill_if_used_up()
 
     def _block(self, name: str) -> np.ndarray:
         draws = self._draws[name]
