@@ -22,6 +22,9 @@ from __future__ import annotations
 import dataclasses
 import math
 
+import numba
+import numpy as np
+
 from plant.errors import ParameterError, check_non_negative, check_positive
 
 
@@ -129,3 +132,81 @@ class PDController:
         if u < -limit:
             return -limit
         return u
+
+
+#: columns of :attr:`PDBank.gains`
+G_KP, G_KD, G_KI, G_LIMIT, G_ALPHA = range(5)
+#: columns of :attr:`PDBank.state`
+P_PREVIOUS_ERROR, P_DERIVATIVE, P_INTEGRAL = range(3)
+
+
+class PDBank:
+    """One PD per joint of a plant of several joints, each :class:`PDController`'s law with its
+    own :class:`PDParams`, held as arrays and stepped for every joint by one compiled call
+    (:func:`pd_commands`, which a compiled loop calls directly).
+
+    Parameters
+    ----------
+    params : sequence of PDParams
+        Each joint's gains, filter and saturation.
+    dt_s : float
+        Control tick [s].
+    """
+
+    def __init__(self, params, dt_s: float = 1e-3):
+        controllers = [PDController(p, dt_s) for p in params]  # (checks dt_s)
+        if not controllers:
+            raise ParameterError([("pd", "a bank of PDs needs at least one joint")])
+        self.params = tuple(c.params for c in controllers)
+        self.dt_s = controllers[0].dt_s
+        #: float64 ``[J, 5]``: kp, kd, ki, u_max and the derivative filter's dt / (T_f + dt)
+        dt = self.dt_s
+        self.gains = np.array([[p.kp, p.kd, p.ki, p.max_pressure_difference_pa, dt / (p.derivative_filter_time_s + dt)]
+                               for p in self.params], dtype=np.float64)
+        #: float64 ``[J, 3]``: previous error (NaN: none yet), filtered derivative, integral
+        self.state = np.zeros((len(controllers), 3))
+        self.reset()
+
+    @property
+    def n_joints(self) -> int:
+        return self.gains.shape[0]
+
+    def reset(self) -> None:
+        """Forget every joint's previous error, filtered derivative and integral."""
+        self.state[:] = 0.0
+        self.state[:, P_PREVIOUS_ERROR] = np.nan
+
+    def commands(self, desired_rad, measured_rad, out=None) -> np.ndarray:
+        """Every joint's pressure difference ``u`` [Pa] for this tick (float64 ``[J]``, in ``out``
+        if given), each saturated to its ``+-u_max``."""
+        out = np.empty(self.n_joints) if out is None else out
+        pd_commands(self.gains, self.state, self.dt_s, np.asarray(desired_rad, dtype=np.float64),
+                    np.asarray(measured_rad, dtype=np.float64), out)
+        return out
+
+
+@numba.njit(cache=True)
+def pd_commands(gains, state, dt, desired, measured, out):
+    """:meth:`PDController.command` of every joint ``j`` of a :class:`PDBank` (its ``gains`` and
+    ``state`` rows), written to ``out[j]``: the same float64 operations in the same order."""
+    for j in range(out.shape[0]):
+        error = desired[j] - measured[j]
+        previous = state[j, P_PREVIOUS_ERROR]
+        if previous == previous:  # not NaN: a previous error exists
+            raw = (error - previous) / dt
+            state[j, P_DERIVATIVE] += gains[j, G_ALPHA] * (raw - state[j, P_DERIVATIVE])
+        state[j, P_PREVIOUS_ERROR] = error
+        u = gains[j, G_KP] * error + gains[j, G_KD] * state[j, P_DERIVATIVE]
+        limit = gains[j, G_LIMIT]
+        ki = gains[j, G_KI]
+        if ki != 0.0:
+            integral = state[j, P_INTEGRAL] + dt * error
+            v = u + ki * integral
+            if not ((v > limit and error > 0) or (v < -limit and error < 0)):  # conditional integration
+                state[j, P_INTEGRAL] = integral
+            u += ki * state[j, P_INTEGRAL]
+        if u > limit:
+            u = limit
+        elif u < -limit:
+            u = -limit
+        out[j] = u

@@ -18,12 +18,21 @@ The PD, the teaching signal and the errors use the hinges' angles. The series a 
 :data:`experiments.config.record.TRACE_FIELDS` with one column per joint (``[steps, J]``, degrees,
 kPa), ``time_s`` one-dimensional, and for a tip path ``tip_desired_m`` and ``tip_measured_m``
 (``[steps, 3]``, the site's positions at the desired and measured angles of each tick).
+
+Speed: a tick is three compiled calls and the learner's step, all on arrays made once a trial:
+:func:`_tick_start` (the state logged, every joint's PD as :class:`plant.pd.PDBank`, the teaching
+signal), the learner, :func:`_tick_command` (the command and its logs), the arm's tick. Written
+as NumPy operations on ``[J]`` vectors, the same tick cost about 30 us more of Python a tick on two
+joints (a NumPy call on two floats costs about a microsecond); the operations and their order
+are those above (a test runs the loop written out with one :class:`plant.PDController` per
+joint against it, value for value).
 """
 
 from __future__ import annotations
 
 import math
 
+import numba
 import numpy as np
 
 from experiments.config.config import Config, Phase
@@ -31,7 +40,9 @@ from experiments.config.joints import joint_reference_of
 from experiments.config.record import TRACE_FIELDS
 from experiments.run.feedforward_joints import JointFeedForward
 from experiments.run.loop import TrialFailed, TrialResult
-from plant import PDController, PlantDivergedError
+from plant import PlantDivergedError
+from plant.mujoco_native import address_table, f64_1d, f64_2d
+from plant.pd import PDBank, pd_commands
 from plant.system import S_ANGLE, S_P1, S_P2, S_SP1, S_SP2, S_VELOCITY
 
 __all__ = ["build_pd", "run_joint_trial"]
@@ -43,9 +54,79 @@ class _NonFinite(Exception):
     """A command of the loop stopped being finite (internal to :func:`run_joint_trial`)."""
 
 
-def build_pd(cfg: Config) -> list[PDController]:
-    """One PD per muscled joint, with its gains (``pd.joints``, or the block's own)."""
-    return [PDController(cfg.pd.for_joint(k), dt_s=cfg.dt_s) for k in range(cfg.plant.n_joints)]
+def build_pd(cfg: Config) -> PDBank:
+    """One PD per muscled joint, with its gains (``pd.joints``, or the block's own), as one bank."""
+    return PDBank([cfg.pd.for_joint(k) for k in range(cfg.plant.n_joints)], dt_s=cfg.dt_s)
+
+
+# rows of the address table of a trial's compiled ticks (run_joint_trial), and of its flags row
+(_REF_Q, _REF_V, _STATE, _GAINS, _PD, _Q, _QDOT, _Q_TOLD, _NEUTRAL, _U_PD, _TEACH, _COMMAND, _PLANT, _LOG_FB,
+ _LOG_FF, _LOG_TEACH, _FLAGS) = range(17)
+_F_DT, _F_VELOCITY_GAIN, _F_ERROR_SCALE, _F_PD_SCALE, _F_BY_ERROR, _F_USE_FF, _F_USE_PD = range(7)
+
+
+@numba.njit(cache=True)
+def _tick_start(k, t):
+    """Tick ``k`` up to the learner (module docstring): the state before the tick logged (row
+    ``k`` of the plant's series), ``q``, ``qdot`` read, every joint's PD command, and where the
+    learner runs the teaching signal and the angles it is told. False if a PD command is not finite."""
+    state = f64_2d(t, _STATE)
+    plant = f64_2d(t, _PLANT)
+    ref_q = f64_2d(t, _REF_Q)
+    ref_v = f64_2d(t, _REF_V)
+    q = f64_1d(t, _Q)
+    qdot = f64_1d(t, _QDOT)
+    u_pd = f64_1d(t, _U_PD)
+    flags = f64_1d(t, _FLAGS)
+    width = state.shape[1]
+    for j in range(state.shape[0]):
+        for c in range(width):
+            plant[k, j * width + c] = state[j, c]
+        q[j] = state[j, S_ANGLE]
+        qdot[j] = state[j, S_VELOCITY]
+    pd_commands(f64_2d(t, _GAINS), f64_2d(t, _PD), flags[_F_DT], ref_q[k], q, u_pd)
+    for j in range(q.shape[0]):
+        if not math.isfinite(u_pd[j]):
+            return False
+    if flags[_F_USE_FF] != 0.0:
+        teach = f64_1d(t, _TEACH)
+        q_told = f64_1d(t, _Q_TOLD)
+        neutral = f64_1d(t, _NEUTRAL)
+        for j in range(q.shape[0]):
+            if flags[_F_BY_ERROR] != 0.0:
+                teach[j] = ((ref_v[k, j] - qdot[j]) * flags[_F_VELOCITY_GAIN] + (ref_q[k, j] - q[j])) \
+                    / flags[_F_ERROR_SCALE]
+            else:
+                teach[j] = u_pd[j] / flags[_F_PD_SCALE]
+            q_told[j] = q[j] - neutral[j]
+    return True
+
+
+@numba.njit(cache=True)
+def _tick_command(k, t, u_ff):
+    """Tick ``k``'s command to the arm (``u_pd + u_ff``, or ``u_ff`` alone in mode ff) and its
+    ``u_fb``, ``u_ff`` and teaching signal logged. False (nothing written) if a feed-forward
+    command is not finite."""
+    flags = f64_1d(t, _FLAGS)
+    for j in range(u_ff.shape[0]):
+        if not math.isfinite(u_ff[j]):
+            return False
+    command = f64_1d(t, _COMMAND)
+    u_pd = f64_1d(t, _U_PD)
+    log_fb = f64_2d(t, _LOG_FB)
+    log_ff = f64_2d(t, _LOG_FF)
+    log_teach = f64_2d(t, _LOG_TEACH)
+    teach = f64_1d(t, _TEACH)
+    use_pd = flags[_F_USE_PD] != 0.0
+    for j in range(u_ff.shape[0]):
+        if use_pd:
+            command[j] = u_pd[j] + u_ff[j]
+            log_fb[k, j] = u_pd[j]
+        else:
+            command[j] = u_ff[j]
+        log_ff[k, j] = u_ff[j]
+        log_teach[k, j] = teach[j]
+    return True
 
 
 class JointTrialTrace:
@@ -95,11 +176,11 @@ class JointTrialTrace:
         return out
 
 
-def run_joint_trial(cfg: Config, phase: Phase, arm, pd: list, feedforward: JointFeedForward | None,
+def run_joint_trial(cfg: Config, phase: Phase, arm, pd: PDBank, feedforward: JointFeedForward | None,
                     trial: int = 0, *, reference=None) -> TrialResult:
     """Run trial ``trial`` of ``phase`` on its joint reference; ``arm`` a
-    :class:`plant.mujoco_system.MujocoArm` of ``cfg.plant_of(phase).mujoco``, ``pd`` one
-    :class:`plant.PDController` per joint (:func:`build_pd`), ``feedforward`` the block of
+    :class:`plant.mujoco_system.MujocoArm` of ``cfg.plant_of(phase).mujoco``, ``pd`` the
+    :class:`plant.pd.PDBank` of its joints (:func:`build_pd`), ``feedforward`` the block of
     :func:`experiments.run.feedforward_joints.build_joint_feedforward` (None where the phase is PD
     alone). ``reference``: a :class:`plant.mujoco_reference.JointReference` to run instead of the
     phase's (a PD check's held step). The plant, the PDs and the learner's running state are reset
@@ -114,8 +195,7 @@ def run_joint_trial(cfg: Config, phase: Phase, arm, pd: list, feedforward: Joint
     use_ff = phase.controller in ("pd+ff", "ff")
     learner = feedforward.learner if use_ff else None
     arm.reset(ref.start_rad)
-    for p in pd:
-        p.reset()
+    pd.reset()
     ff_q = ff_v = ff_step = None
     if use_ff:
         learner.reset()
@@ -128,68 +208,47 @@ def run_joint_trial(cfg: Config, phase: Phase, arm, pd: list, feedforward: Joint
     raster = {name: np.zeros((raster_steps, len(s)), dtype=bool) for name, s in learner.last_spikes.items()} \
         if raster_steps else {}
 
-    by_error = teach.signal == "error"
-    error_scale = math.radians(teach.error_scale_deg)
-    velocity_gain = teach.velocity_gain_s
-    pd_scale = teach.pd_output_scale_pa
-    commands = [p.command for p in pd]
-    ref_q, ref_v = ref.angles_rad, ref.velocities_rad_s
-    ref_list = ref_q.tolist()  # (Python floats for the PDs)
-    neutral = arm.neutral_angles_rad
-    state = arm.state_view
-    angles, velocities = state[:, S_ANGLE], state[:, S_VELOCITY]  # live views of the state
-    plant_rows, log_fb, log_ff, log_teach = trace.plant, trace.u_fb, trace.u_ff, trace.teaching
-    plant_rows[0] = state
     q, qdot, q_told = np.zeros(joints), np.zeros(joints), np.zeros(joints)
     u_pd, e_teach = np.zeros(joints), np.zeros(joints)
-    u_zero = np.zeros(joints)
-    u_ff = u_zero
-    isfinite = math.isfinite
-    command = arm.commands_pa  # (written in place; arm.advance() ticks on it, no torque)
+    u_ff = np.zeros(joints)
+    measured = (q_told, qdot)
+    state, neutral = arm.state_view, arm.neutral_angles_rad
+    ref_q = np.ascontiguousarray(ref.angles_rad, dtype=np.float64)
+    ref_v = np.ascontiguousarray(ref.velocities_rad_s, dtype=np.float64)
+    flags = np.array([pd.dt_s, teach.velocity_gain_s, math.radians(teach.error_scale_deg), teach.pd_output_scale_pa,
+                      teach.signal == "error", use_ff, use_pd])
+    # (the table holds addresses only: every array in it is a local of this call, alive to its end)
+    table = address_table([ref_q, ref_v, state, pd.gains, pd.state, q, qdot, q_told, neutral, u_pd, e_teach,
+                           arm.commands_pa, trace.plant.reshape(steps + 1, -1), trace.u_fb, trace.u_ff, trace.teaching,
+                           flags])
     arm.torques_n_m[:] = 0.0
     advance = arm.advance
     k = 0
     try:
         for k in range(steps):
-            qd, vd = ref_q[k], ref_v[k]
-            np.copyto(q, angles)
-            np.copyto(qdot, velocities)
-            u_list = [command_of(a, b) for command_of, a, b in zip(commands, ref_list[k], q.tolist())]
-            if not isfinite(sum(u_list)):
-                raise _NonFinite(f"a PD command is not finite (u_fb = {u_list} Pa)")
-            u_pd[:] = u_list
+            if not _tick_start(k, table):  # state logged, q, qdot, u_pd, e_teach, q_told (module docstring)
+                raise _NonFinite(f"a PD command is not finite (u_fb = {u_pd.tolist()} Pa)")
             if use_ff:
-                if by_error:
-                    np.multiply(vd - qdot, velocity_gain, out=e_teach)
-                    e_teach += qd - q
-                    e_teach /= error_scale
-                else:
-                    np.divide(u_pd, pd_scale, out=e_teach)
-                np.subtract(q, neutral, out=q_told)
                 try:
-                    u_ff = ff_step((ff_q[k], ff_v[k]), (q_told, qdot), e_teach, u_pd)
+                    u_ff = ff_step((ff_q[k], ff_v[k]), measured, e_teach, u_pd)
                 except ValueError as err:
                     raise _NonFinite(str(err)) from None
-                if not isfinite(sum(u_ff.tolist())):
-                    raise _NonFinite(f"a feed-forward command is not finite (u_ff = {u_ff.tolist()} Pa, teaching = "
-                                     f"{e_teach.tolist()}, {learner.state_summary()})")
                 if k < raster_steps:
                     for name, spikes in learner.last_spikes.items():
                         raster[name][k] = spikes
-            if use_pd:
-                np.add(u_pd, u_ff, out=command)
-                log_fb[k] = u_pd
-            else:
-                np.copyto(command, u_ff)
+            if not _tick_command(k, table, u_ff):  # the arm's command, u_fb, u_ff, e_teach logged
+                raise _NonFinite(f"a feed-forward command is not finite (u_ff = {u_ff.tolist()} Pa, teaching = "
+                                 f"{e_teach.tolist()}, {learner.state_summary()})")
             advance()
-            plant_rows[k + 1] = state
-            log_ff[k] = u_ff
-            log_teach[k] = e_teach
-            trace.done = k + 1
+        k = steps
+        trace.plant[steps] = state
     except PlantDivergedError as err:
+        trace.done = k
         raise _failed(phase, trial, k, dt_s, trace, raster, str(err)) from None
     except _NonFinite as err:
+        trace.done = k
         raise _failed(phase, trial, k, dt_s, trace, raster, f"{err}; plant state: {state.tolist()}") from None
+    trace.done = steps
     if use_ff:
         learner.end_trial()
     tip = None if reference is not None else _tip_of(arm, cfg.trajectory_of(phase, trial))

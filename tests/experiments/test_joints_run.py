@@ -59,3 +59,64 @@ def test_every_named_model_is_built_for_the_task_of_two_joints(model):
     if cfg.feedforward == "snn":
         one = cfg.cerebellum.sizes
         assert tuple(ff.learner.gr_pk_weights.shape) == (2 * one.gr, 2 * one.pk)
+
+
+def _plain_loop(cfg, phase, feedforward):
+    """The tick of loop_joints' docstring written out with one PDController per joint and the arm's
+    own tick: the PD command, the teaching signal and the learner's step of every tick."""
+    from experiments.config.joints import joint_reference_of
+    from plant import PDController
+
+    ref = joint_reference_of(cfg, phase, 0)
+    arm = MujocoArm(cfg.plant_of(phase).mujoco, dt_s=cfg.dt_s)
+    arm.reset(ref.start_rad)
+    joints = arm.n_joints
+    pds = [PDController(cfg.pd.for_joint(j), dt_s=cfg.dt_s) for j in range(joints)]
+    use_pd, use_ff = phase.controller in ("pd", "pd+ff"), phase.controller in ("pd+ff", "ff")
+    teach = cfg.teaching
+    steps = len(ref.angles_rad)
+    if use_ff:
+        learner = feedforward.learner
+        learner.reset()
+        learner.learning = phase.learning
+        ff_q, ff_v, ff_step = feedforward.start_trial(ref, steps)
+    measured, u_fb, u_ff, teaching = [], [], [], []
+    for k in range(steps):
+        q, v = arm.angles_rad, arm.velocities_rad_s
+        u = np.array([pd.command(ref.angles_rad[k, j], q[j]) for j, pd in enumerate(pds)])
+        if teach.signal == "error":
+            e = ((ref.velocities_rad_s[k] - v) * teach.velocity_gain_s + (ref.angles_rad[k] - q)) \
+                / np.radians(teach.error_scale_deg)
+        else:
+            e = u / teach.pd_output_scale_pa
+        ff = np.zeros(joints)
+        if use_ff:
+            ff = np.array(ff_step((ff_q[k], ff_v[k]), (q - arm.neutral_angles_rad, v), e, u))
+        arm.tick(u + ff if use_pd else ff)
+        measured.append(q)
+        u_fb.append(u if use_pd else np.zeros(joints))
+        u_ff.append(ff)
+        teaching.append(e if use_ff else np.zeros(joints))
+    return arm, {"measured_deg": np.degrees(measured), "u_fb_kpa": np.array(u_fb) * 1e-3,
+                 "u_ff_kpa": np.array(u_ff) * 1e-3, "teaching": np.array(teaching)}
+
+
+@pytest.mark.parametrize("signal", ["error", "pd_output"])
+def test_the_compiled_tick_is_the_loop_of_pds_teaching_and_learner_written_out(signal):
+    # the adaptive filter (no random draws: two copies built alike learn alike), PD alone, PD +
+    # learner learning, the learner alone; every series of the trial exactly
+    cfg = load_config(SINES, ["trajectory.duration_s=0.25", f"teaching.signal={signal}"],
+                      model=str(REPO / "configs" / "models" / "adaptive_filter.yaml"))
+    compiled, plain = build_joint_feedforward(cfg), build_joint_feedforward(cfg)
+    arm = MujocoArm(cfg.plant.mujoco, dt_s=cfg.dt_s)
+    for phase in (cfg.phases[0], cfg.phases[1], cfg.phases[1], cfg.phases[3]):
+        assert phase.controller == {"pd_baseline": "pd", "train": "pd+ff", "test_ff": "ff"}[phase.name]
+        series = run_joint_trial(cfg, phase, arm, build_pd(cfg), compiled).series
+        plain_arm, plain_series = _plain_loop(cfg, phase, plain)
+        for name, expected in plain_series.items():
+            assert np.array_equal(series[name], expected.astype(np.float32)), (phase.name, name)
+        assert np.array_equal(arm.state, plain_arm.state), phase.name
+        for name, w in compiled.learner.weights().items():
+            assert np.array_equal(w, plain.learner.weights()[name]), (phase.name, name)
+        acted = np.abs(series["u_ff_kpa"]).max() > 1e-3, np.abs(series["u_fb_kpa"]).max() > 1e-3
+        assert acted == (phase.controller != "pd", phase.controller != "ff"), phase.name

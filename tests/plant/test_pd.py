@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 from plant import PamArm, ParameterError, PDController, PDParams, PlantParams
+from plant.pd import PDBank
 
 
 def test_proportional_action_and_no_derivative_kick_on_the_first_call():
@@ -123,3 +124,31 @@ def test_ki_zero_is_the_pd_exactly():
     for k in range(500):
         qd = 0.3 * np.sin(k * 1e-3 * 3.0)
         assert a.command(qd, 0.1) == b.command(qd, 0.1)
+
+
+
+def test_a_bank_of_pds_is_each_joints_pd_controller_value_for_value():
+    # three joints of different laws: a PD, a PD that saturates, a PID whose integral is held
+    params = [PDParams(kp=2.5e6, kd=2e4), PDParams(kp=4e7, kd=1e3, max_pressure_difference_pa=5e4),
+              PDParams(kp=1e6, kd=1e4, ki=3e7, derivative_filter_time_s=0.003, max_pressure_difference_pa=8e4)]
+    single = [PDController(p, dt_s=1e-3) for p in params]
+    bank = PDBank(params, dt_s=1e-3)
+    rng = np.random.default_rng(5)
+    limits = np.array([p.max_pressure_difference_pa for p in params])
+    saturated = np.zeros(3, dtype=bool)
+    for episode in range(2):
+        bank.reset()
+        for pd in single:
+            pd.reset()
+        for k in range(400):
+            desired = 0.2 * np.sin(np.array([1.0, 2.0, 3.0]) * k * 1e-2) + rng.normal(0, 1e-3, 3)
+            measured = 0.15 * np.sin(np.array([1.1, 1.9, 2.7]) * k * 1e-2)
+            expected = [pd.command(float(a), float(b)) for pd, a, b in zip(single, desired, measured)]
+            assert bank.commands(desired, measured).tolist() == expected, (episode, k)
+            saturated |= np.abs(expected) == limits
+    assert saturated[1:].all() and not saturated[0]  # both saturating laws were reached, the PD's not
+
+
+def test_a_bank_of_pds_needs_a_joint():
+    with pytest.raises(ParameterError, match="pd"):
+        PDBank([], dt_s=1e-3)
