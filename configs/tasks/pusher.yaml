@@ -5,7 +5,7 @@
 # each pair's neutral angle at the middle of its range. Each joint follows a 12 deg / 0.5 Hz sine
 # about its neutral angle, the joints a seventh of a period apart; the main task's phases.
 name: pusher
-model: tuned
+model: multi_joint
 seed: 0
 dt_ms: 1.0
 trajectory:
@@ -34,10 +34,11 @@ plant:
       - {hinge: r_forearm_roll_joint, pulley_radius_m: 0.020, neutral_angle_rad: 0.0}
       - {hinge: r_wrist_flex_joint, pulley_radius_m: 0.050, neutral_angle_rad: -0.547}
       - {hinge: r_wrist_roll_joint, pulley_radius_m: 0.020, neutral_angle_rad: 0.0}
-# per joint, from PD-alone grids: the main job's gains ring on some joints (studies/multijoint/notes.md)
+# per joint, from PD-alone grids: the main job's gains ring on some joints; the shoulder pan (the
+# arm's largest inertia) damped 5x, most of what its grid gains (studies/multijoint/notes.md)
 pd:
   joints:
-    - {kp: 2.5e+6, kd: 2.0e+4}
+    - {kp: 2.5e+6, kd: 1.0e+5}
     - {kp: 1.78e+6, kd: 4.0e+4}
     - {kp: 2.5e+6, kd: 2.0e+4}
     - {kp: 2.5e+6, kd: 2.0e+4}

@@ -7,7 +7,7 @@
 # never from the learner. Each pair of muscles is mounted with its neutral angle at the eight's
 # centre posture. A tip payload is put on for 10 trials with learning on, then taken off for 10.
 name: two_joint_eight
-model: tuned
+model: multi_joint
 seed: 0
 dt_ms: 1.0
 trajectory:

@@ -5,7 +5,7 @@
 # 0.5 Hz sine, the elbow's a quarter period ahead of the shoulder's (it starts at 20 deg, the arm
 # held there at rest); the main task's phases.
 name: two_joint_sines
-model: tuned
+model: multi_joint
 seed: 0
 dt_ms: 1.0
 trajectory:

@@ -3,5 +3,5 @@
 # spiking cerebellum, seeds 0-4 (issue 42); the yardsticks beside it are eight_yardsticks.yaml.
 # notes.md's figures: PYTHONPATH=. python studies/multijoint/report.py <out>/eight_learners
 tasks: [../../configs/tasks/two_joint_eight.yaml]
-models: [tuned]
+models: [tuned, multi_joint]
 seeds: [0, 1, 2, 3, 4]

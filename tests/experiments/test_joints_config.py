@@ -33,7 +33,7 @@ def _keys(problems) -> list[str]:
 def test_the_shipped_tasks_of_several_joints_load():
     for path in (SINES, EIGHT, REPO / "configs" / "tasks" / "pusher.yaml"):
         cfg = load_config(path)
-        assert cfg.multi_joint and cfg.plant.kind == "mujoco" and cfg.model_name == "tuned"
+        assert cfg.multi_joint and cfg.plant.kind == "mujoco" and cfg.model_name == "multi_joint"
         assert cfg.plant.n_joints == len(cfg.pd.joints)
     assert load_config(REPO / "configs" / "ff_pd.yaml").plant.kind == "pam_arm"
 

@@ -17,7 +17,7 @@ from plant.mujoco_system import MujocoArm
 
 SINES = REPO / "configs" / "tasks" / "two_joint_sines.yaml"
 EIGHT = REPO / "configs" / "tasks" / "two_joint_eight.yaml"
-NAMED = ("paper", "tuned", "generalist", "authors", "adaptive_filter", "ilc")
+NAMED = ("paper", "tuned", "generalist", "authors", "adaptive_filter", "ilc", "multi_joint")
 SHORT = ["trajectory.duration_s=0.3", "phases.1.trials=2", "recording.raster_window_s=0.1"]
 
 

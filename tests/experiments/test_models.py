@@ -18,7 +18,7 @@ REPO = Path(__file__).resolve().parents[2]
 CONFIGS = REPO / "configs"
 MODELS = sorted((CONFIGS / "models").glob("*.yaml"))
 TASKS = sorted((CONFIGS / "tasks").glob("*.yaml"))
-NAMED = ("paper", "tuned", "generalist", "authors", "adaptive_filter", "ilc")
+NAMED = ("paper", "tuned", "generalist", "authors", "adaptive_filter", "ilc", "multi_joint")
 
 
 def _yaml(path: Path) -> dict:
