@@ -1,4 +1,5 @@
-# README's headline table: every task with every named model, seeds 0-2.
+# README's headline table: every one-joint task with every named model, seeds 0-2 (multi_joint,
+# the model for arms of several joints, is measured on them in studies/multijoint/).
 # python -m experiments.sweep studies/headline/headline.yaml --workers 2
 # python -m experiments.headline runs/headline --markdown
 name: headline
