@@ -98,11 +98,9 @@ class PDController:
     """
 
     def __init__(self, params: PDParams, dt_s: float = 1e-3):
-        if not (math.isfinite(dt_s) and dt_s > 0):
-            raise ParameterError([("dt_s", f"must be > 0 s, got {dt_s!r}")])
         self.params = params
-        self.dt_s = float(dt_s)
-        self._alpha = self.dt_s / (params.derivative_filter_time_s + self.dt_s)
+        self.dt_s = _checked_tick(dt_s)
+        self._alpha = derivative_filter_alpha(params, self.dt_s)
         self.reset()
 
     def reset(self) -> None:
@@ -134,6 +132,18 @@ class PDController:
         return u
 
 
+def _checked_tick(dt_s: float) -> float:
+    if not (math.isfinite(dt_s) and dt_s > 0):
+        raise ParameterError([("dt_s", f"must be > 0 s, got {dt_s!r}")])
+    return float(dt_s)
+
+
+def derivative_filter_alpha(params: PDParams, dt_s: float) -> float:
+    """``dt / (T_f + dt)``: the weight of this tick's raw derivative in the filtered one (module
+    docstring)."""
+    return dt_s / (params.derivative_filter_time_s + dt_s)
+
+
 #: columns of :attr:`PDBank.gains`
 G_KP, G_KD, G_KI, G_LIMIT, G_ALPHA = range(5)
 #: columns of :attr:`PDBank.state`
@@ -154,17 +164,15 @@ class PDBank:
     """
 
     def __init__(self, params, dt_s: float = 1e-3):
-        controllers = [PDController(p, dt_s) for p in params]  # (checks dt_s)
-        if not controllers:
+        self.dt_s = _checked_tick(dt_s)
+        self.params = tuple(params)
+        if not self.params:
             raise ParameterError([("pd", "a bank of PDs needs at least one joint")])
-        self.params = tuple(c.params for c in controllers)
-        self.dt_s = controllers[0].dt_s
         #: float64 ``[J, 5]``: kp, kd, ki, u_max and the derivative filter's dt / (T_f + dt)
-        dt = self.dt_s
-        self.gains = np.array([[p.kp, p.kd, p.ki, p.max_pressure_difference_pa, dt / (p.derivative_filter_time_s + dt)]
-                               for p in self.params], dtype=np.float64)
+        self.gains = np.array([[p.kp, p.kd, p.ki, p.max_pressure_difference_pa,
+                                derivative_filter_alpha(p, self.dt_s)] for p in self.params], dtype=np.float64)
         #: float64 ``[J, 3]``: previous error (NaN: none yet), filtered derivative, integral
-        self.state = np.zeros((len(controllers), 3))
+        self.state = np.zeros((len(self.params), 3))
         self.reset()
 
     @property

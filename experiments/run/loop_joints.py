@@ -240,7 +240,6 @@ def run_joint_trial(cfg: Config, phase: Phase, arm, pd: PDBank, feedforward: Joi
                 raise _NonFinite(f"a feed-forward command is not finite (u_ff = {u_ff.tolist()} Pa, teaching = "
                                  f"{e_teach.tolist()}, {learner.state_summary()})")
             advance()
-        k = steps
         trace.plant[steps] = state
     except PlantDivergedError as err:
         trace.done = k
